@@ -1,0 +1,170 @@
+// One piece of glassware holding volume liquid (MODEL.md §1–2): a shape, a kinematic pose,
+// the liquid volume (m³) with its conserved tracer amounts (K channels; 0..2 = linear-RGB
+// colour mass), and the free surface. The free surface is the world-horizontal plane
+// n·p = s in cavity-local coordinates (n = world up seen from the container), found so that
+// the cavity below it holds the volume, with the wave heightfield on top of it.
+
+import { lowestLipPoint, planeForVolume, volumeUnderPlane, type LipPoint } from './geometry/tilted';
+import type { ContainerShape } from './geometry/shape';
+import { Kinematics } from './kinematics';
+import type { Quat } from './math/quat';
+import { Vec3 } from './math/vec3';
+import { Heightfield } from './surface/heightfield';
+import { GRAVITY } from './pouring/weir';
+
+export interface ContainerSpec {
+  id: string;
+  shape: ContainerShape;
+  position: Readonly<Vec3>;
+  orientation: Readonly<Quat>;
+  /** initial liquid volume, m³ */
+  volume_m3?: number;
+  /** tracer concentrations of the initial liquid, per m³ (linear RGB first) */
+  tracer?: ArrayLike<number>;
+  /** surface grid cells across the widest diameter */
+  gridN?: number;
+}
+
+const _v = new Vec3();
+
+export class Container {
+  readonly id: string;
+  readonly shape: ContainerShape;
+  readonly kin: Kinematics;
+  /** liquid volume, m³ */
+  volume: number;
+  /** tracer amounts, per channel */
+  readonly tracer: Float64Array;
+  /** volume waiting to become particles (the fractional remainder), m³, and its tracers */
+  pending = 0;
+  readonly pendingTracer: Float64Array;
+  readonly surface: Heightfield;
+  /** world up in the cavity-local frame */
+  readonly up = new Vec3(0, 1, 0);
+  /** the free surface plane offset: n·p = s, m */
+  planeOffset = 0;
+  /** the volume the container holds at its current tilt, m³ */
+  capacity = 0;
+  readonly lip: LipPoint = { s: 0, phi: 0 };
+  /** upright level of the liquid (volume plus displaced), m above the inside bottom */
+  level = 0;
+  /** volume displaced by objects dipped in the liquid (the glass rod), m³ */
+  displaced = 0;
+  /** outflow over the lip in the last step, m³/s, and the weir head, m */
+  outflowRate = 0;
+  head = 0;
+  private cacheUp = new Vec3(Number.NaN, 0, 0);
+  private cacheVolume = Number.NaN;
+  /** bounding sphere in the world (centre, radius) */
+  readonly boundCentre = new Vec3();
+  boundRadius = 0;
+
+  constructor(spec: ContainerSpec, tracers: number) {
+    this.id = spec.id;
+    this.shape = spec.shape;
+    this.kin = new Kinematics(spec.position, spec.orientation);
+    this.volume = Math.max(0, Math.min(spec.volume_m3 ?? 0, spec.shape.profile.totalVolume));
+    this.tracer = new Float64Array(tracers);
+    this.pendingTracer = new Float64Array(tracers);
+    if (spec.tracer) for (let k = 0; k < tracers; k++) this.tracer[k] = (spec.tracer[k] ?? 0) * this.volume;
+    const n = spec.gridN ?? 32;
+    this.surface = new Heightfield(n, spec.shape.profile.maxRadius);
+    this.updatePlane();
+  }
+
+  get position(): Vec3 {
+    return this.kin.position;
+  }
+
+  get orientation(): Quat {
+    return this.kin.orientation;
+  }
+
+  /** Cavity-local coordinates of a world point. */
+  toLocal(world: Readonly<Vec3>, out: Vec3): Vec3 {
+    _v.copy(world).sub(this.kin.position);
+    this.kin.orientation.unrotate(_v, out);
+    out.y -= this.shape.wall;
+    return out;
+  }
+
+  /** World coordinates of a cavity-local point. */
+  toWorld(local: Readonly<Vec3>, out: Vec3): Vec3 {
+    _v.copy(local);
+    _v.y += this.shape.wall;
+    this.kin.orientation.rotate(_v, out);
+    return out.add(this.kin.position);
+  }
+
+  /** Recomputes up-vector, lip, capacity, free-surface plane and level when pose or volume changed. */
+  updatePlane(): void {
+    _v.set(0, 1, 0);
+    this.kin.orientation.unrotate(_v, this.up);
+    const n = this.up;
+    const vol = Math.min(this.volume + this.displaced, this.shape.profile.totalVolume);
+    const sameTilt = Math.abs(n.x - this.cacheUp.x) < 1e-12 && Math.abs(n.y - this.cacheUp.y) < 1e-12 && Math.abs(n.z - this.cacheUp.z) < 1e-12;
+    if (!sameTilt) {
+      lowestLipPoint(this.shape, n.x, n.y, n.z, this.lip);
+      this.capacity = volumeUnderPlane(this.shape.profile, n.x, n.y, n.z, this.lip.s);
+      this.cacheUp.copy(n);
+      this.cacheVolume = Number.NaN;
+    }
+    if (vol !== this.cacheVolume) {
+      this.planeOffset = planeForVolume(this.shape.profile, n.x, n.y, n.z, vol);
+      this.level = this.shape.profile.levelFor(vol);
+      this.cacheVolume = vol;
+      this.surface.setRadius(vol > 0 ? this.shape.profile.radiusAt(this.level) : 0);
+      this.surface.limit = Math.max(0.0005, Math.min(0.02, 0.45 * Math.min(this.level, this.shape.profile.height - this.level + 0.01)));
+    }
+    this.boundRadius = Math.hypot(this.shape.profile.maxRadius + this.shape.wall, this.shape.profile.height * 0.5 + this.shape.wall) + 0.002;
+    _v.set(0, this.shape.profile.height * 0.5, 0);
+    this.toWorld(_v, this.boundCentre);
+  }
+
+  /** Drives the surface with the container's own acceleration (sloshing), seen in the local frame. */
+  driveSurface(g = GRAVITY): void {
+    this.kin.orientation.unrotate(this.kin.acceleration, _v);
+    this.surface.setAcceleration(_v.x, _v.z, g);
+  }
+
+  /** Adds liquid (absorbed particle): volume and tracer amounts, kicking the surface at (x, z). */
+  absorb(vol: number, tracers: Float64Array, offset: number, localX: number, localZ: number, kick: number): void {
+    this.volume += vol;
+    const K = this.tracer.length;
+    for (let k = 0; k < K; k++) this.tracer[k] += tracers[offset + k];
+    const cell = this.surface.cellAt(localX, localZ);
+    this.surface.kick(cell >= 0 ? cell : this.surface.cellAt(0, 0), kick);
+    this.surface.wake();
+  }
+
+  /** Removes volume v (m³) with its share of each tracer into `out` (amounts). */
+  withdraw(v: number, out: Float64Array): number {
+    const take = Math.max(0, Math.min(v, this.volume));
+    const f = this.volume > 0 ? take / this.volume : 0;
+    for (let k = 0; k < this.tracer.length; k++) {
+      const q = this.tracer[k] * f;
+      out[k] += q;
+      this.tracer[k] -= q;
+    }
+    this.volume -= take;
+    if (this.volume < 1e-15) {
+      // Nothing left: hand any rounding residue of the tracers over too.
+      for (let k = 0; k < this.tracer.length; k++) {
+        out[k] += this.tracer[k];
+        this.tracer[k] = 0;
+      }
+    }
+    return take;
+  }
+
+  /** Mean concentration of each tracer (amount per m³) into out. */
+  concentration(out: ArrayLike<number> & { [k: number]: number }): void {
+    const inv = this.volume > 0 ? 1 / this.volume : 0;
+    for (let k = 0; k < this.tracer.length; k++) out[k] = this.tracer[k] * inv;
+  }
+
+  /** Tilt of the axis from vertical, rad. */
+  tilt(): number {
+    return this.kin.orientation.tiltAngle();
+  }
+}

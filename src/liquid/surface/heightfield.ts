@@ -1,0 +1,259 @@
+// The free surface of MODEL.md §2: a grid of heights over the container's horizontal
+// cross-section (cavity-local x–z, centred on the axis), walls masked out, stepped by the
+// leapfrog 2-D wave equation
+//   z⁺ = z + damp·(z − z⁻) + (vΔt/d)²·(z_E + z_W + z_N + z_S − 4z)
+// with as many sub-steps as the CFL limit needs ((vΔt/d)² ≤ 0.3). Only the velocity
+// (z − z⁻) is damped, walls mirror, and the mean over active cells is held at zero so waves
+// never change the volume. Sloshing: the grid stores the deviation w from the equilibrium
+// surface of the container's horizontal acceleration, z_eq = −(a·x)/g; when the acceleration
+// changes, w is shifted in both time levels so the true surface stays continuous and then
+// oscillates about the new equilibrium. Units: metres, seconds.
+
+export const CFL_SQ_TARGET = 0.3;
+/** e-folding time of wave energy's amplitude, s: a beaker set down settles in a few seconds */
+export const WAVE_DAMPING_TIME = 0.7;
+/** the largest equilibrium slope an acceleration may impose (|a_h|/g is clamped to this) */
+const MAX_EQ_SLOPE = 0.8;
+
+export class Heightfield {
+  readonly nx: number;
+  readonly nz: number;
+  /** cell size, m */
+  readonly cell: number;
+  /** active cells (1 = liquid surface, 0 = wall) */
+  readonly mask: Uint8Array;
+  /** cell-centre coordinates, m */
+  readonly xs: Float64Array;
+  readonly zs: Float64Array;
+  /** the wave deviation w and its previous time level */
+  readonly w: Float64Array;
+  readonly wPrev: Float64Array;
+  /** composed output: w + z_eq + (extra fields added by the vortex), m, relative to the mean plane */
+  readonly heights: Float64Array;
+  /** an additive field (the vortex dip and spiral waves) written by the container each step */
+  readonly extra: Float64Array;
+  private readonly next: Float64Array;
+  activeCount = 0;
+  /** radius of the active disc, m */
+  radius = 0;
+  /** wave speed, m/s */
+  speed = 0.3;
+  /** amplitude bound, m (kept finite under violent input) */
+  limit = 0.02;
+  private eqX = 0;
+  private eqZ = 0;
+  /** sub-steps taken by the last step() */
+  lastSubsteps = 0;
+  sleeping = false;
+  private quietTime = 0;
+
+  constructor(n: number, halfWidth: number) {
+    this.nx = n;
+    this.nz = n;
+    this.cell = (2 * halfWidth) / n;
+    const N = n * n;
+    this.mask = new Uint8Array(N);
+    this.w = new Float64Array(N);
+    this.wPrev = new Float64Array(N);
+    this.heights = new Float64Array(N);
+    this.extra = new Float64Array(N);
+    this.next = new Float64Array(N);
+    this.xs = new Float64Array(n);
+    this.zs = new Float64Array(n);
+    for (let i = 0; i < n; i++) {
+      this.xs[i] = -halfWidth + (i + 0.5) * this.cell;
+      this.zs[i] = this.xs[i];
+    }
+  }
+
+  /** Re-masks the grid for a surface disc of radius r; waves on cells that close are dropped. */
+  setRadius(r: number): void {
+    if (Math.abs(r - this.radius) < this.cell * 0.05 && this.activeCount > 0) return;
+    this.radius = r;
+    const { nx, nz, xs, zs, mask, w, wPrev } = this;
+    let count = 0;
+    const r2 = r * r;
+    for (let iz = 0; iz < nz; iz++) {
+      for (let ix = 0; ix < nx; ix++) {
+        const i = ix + nx * iz;
+        const on = xs[ix] * xs[ix] + zs[iz] * zs[iz] <= r2 ? 1 : 0;
+        if (!on) {
+          w[i] = 0;
+          wPrev[i] = 0;
+        }
+        mask[i] = on;
+        count += on;
+      }
+    }
+    // A tiny disc still has its centre cell, so the surface always exists while liquid does.
+    if (count === 0) {
+      const c = (nx >> 1) + nx * (nz >> 1);
+      mask[c] = 1;
+      count = 1;
+    }
+    this.activeCount = count;
+    this.removeMean();
+  }
+
+  /** Index of the cell holding local point (x, z), or −1 outside the grid or on a wall. */
+  cellAt(x: number, z: number): number {
+    const ix = Math.floor((x - this.xs[0]) / this.cell + 0.5);
+    const iz = Math.floor((z - this.zs[0]) / this.cell + 0.5);
+    if (ix < 0 || iz < 0 || ix >= this.nx || iz >= this.nz) return -1;
+    const i = ix + this.nx * iz;
+    return this.mask[i] ? i : -1;
+  }
+
+  /** A vertical velocity kick at cell i: the surface there moves by −dz per unit time step. */
+  kick(i: number, dz: number): void {
+    if (i < 0 || !Number.isFinite(dz)) return;
+    this.wPrev[i] += dz;
+    this.sleeping = false;
+    this.quietTime = 0;
+  }
+
+  /**
+   * Sets the horizontal acceleration (local x and z components, m/s²) the surface feels.
+   * The change of equilibrium goes into both time levels, so the surface stays where it is.
+   */
+  setAcceleration(ax: number, az: number, g: number): void {
+    let sx = Number.isFinite(ax) ? -ax / g : 0;
+    let sz = Number.isFinite(az) ? -az / g : 0;
+    const s = Math.hypot(sx, sz);
+    if (s > MAX_EQ_SLOPE) {
+      sx *= MAX_EQ_SLOPE / s;
+      sz *= MAX_EQ_SLOPE / s;
+    }
+    const dx = sx - this.eqX;
+    const dz = sz - this.eqZ;
+    if (dx === 0 && dz === 0) return;
+    this.eqX = sx;
+    this.eqZ = sz;
+    const { nx, nz, xs, zs, mask, w, wPrev } = this;
+    for (let iz = 0; iz < nz; iz++) {
+      for (let ix = 0; ix < nx; ix++) {
+        const i = ix + nx * iz;
+        if (!mask[i]) continue;
+        const shift = dx * xs[ix] + dz * zs[iz];
+        w[i] -= shift;
+        wPrev[i] -= shift;
+      }
+    }
+    if (Math.abs(dx) + Math.abs(dz) > 1e-9) {
+      this.sleeping = false;
+      this.quietTime = 0;
+    }
+  }
+
+  /** Advances the waves by dt seconds, sub-stepping for the CFL limit. */
+  step(dt: number): void {
+    if (!(dt > 0)) return;
+    const v = this.speed;
+    const d = this.cell;
+    const subs = Math.max(1, Math.ceil((v * dt) / (d * Math.sqrt(CFL_SQ_TARGET))));
+    this.lastSubsteps = this.sleeping ? 0 : subs;
+    if (!this.sleeping) {
+      const h = dt / subs;
+      const c2 = ((v * h) / d) ** 2;
+      const damp = Math.exp(-h / WAVE_DAMPING_TIME);
+      for (let s = 0; s < subs; s++) this.substep(c2, damp);
+      const e = this.energy();
+      if (e < 1e-14 && Math.abs(this.eqX) + Math.abs(this.eqZ) < 1e-9) {
+        this.quietTime += dt;
+        if (this.quietTime > 0.5) this.sleeping = true;
+      } else this.quietTime = 0;
+    }
+    this.compose();
+  }
+
+  private substep(c2: number, damp: number): void {
+    const { nx, nz, mask, w, wPrev, next } = this;
+    const lim = this.limit;
+    let sum = 0;
+    for (let iz = 0; iz < nz; iz++) {
+      const row = nx * iz;
+      for (let ix = 0; ix < nx; ix++) {
+        const i = row + ix;
+        if (!mask[i]) continue;
+        const zc = w[i];
+        const e = ix + 1 < nx && mask[i + 1] ? w[i + 1] : zc;
+        const wv = ix > 0 && mask[i - 1] ? w[i - 1] : zc;
+        const n = iz + 1 < nz && mask[i + nx] ? w[i + nx] : zc;
+        const so = iz > 0 && mask[i - nx] ? w[i - nx] : zc;
+        let z = zc + damp * (zc - wPrev[i]) + c2 * (e + wv + n + so - 4 * zc);
+        if (z > lim) z = lim;
+        else if (z < -lim) z = -lim;
+        else if (z !== z) z = 0;
+        next[i] = z;
+        sum += z;
+      }
+    }
+    const mean = sum / this.activeCount;
+    for (let i = 0; i < w.length; i++) {
+      if (!mask[i]) continue;
+      wPrev[i] = w[i] - mean;
+      w[i] = next[i] - mean;
+    }
+  }
+
+  /** Mean of w over active cells, removed from both time levels. */
+  removeMean(): void {
+    const { mask, w, wPrev } = this;
+    let a = 0;
+    let b = 0;
+    for (let i = 0; i < w.length; i++) {
+      if (!mask[i]) continue;
+      a += w[i];
+      b += wPrev[i];
+    }
+    a /= this.activeCount || 1;
+    b /= this.activeCount || 1;
+    for (let i = 0; i < w.length; i++) {
+      if (!mask[i]) continue;
+      w[i] -= a;
+      wPrev[i] -= b;
+    }
+  }
+
+  /** heights = w + z_eq + extra over active cells (0 on walls). */
+  compose(): void {
+    const { nx, nz, xs, zs, mask, w, heights, extra } = this;
+    for (let iz = 0; iz < nz; iz++) {
+      for (let ix = 0; ix < nx; ix++) {
+        const i = ix + nx * iz;
+        heights[i] = mask[i] ? w[i] + this.eqX * xs[ix] + this.eqZ * zs[iz] + extra[i] : 0;
+      }
+    }
+  }
+
+  /** A discrete wave energy: kinetic (z − z⁻)² plus potential gradient terms, m². */
+  energy(): number {
+    const { mask, w, wPrev } = this;
+    let e = 0;
+    for (let i = 0; i < w.length; i++) {
+      if (!mask[i]) continue;
+      const dv = w[i] - wPrev[i];
+      e += dv * dv + w[i] * w[i] * 1e-3;
+    }
+    return e / (this.activeCount || 1);
+  }
+
+  /** Mean of the composed heights over active cells (zero up to rounding), m. */
+  mean(): number {
+    let s = 0;
+    for (let i = 0; i < this.heights.length; i++) if (this.mask[i]) s += this.heights[i];
+    return s / (this.activeCount || 1);
+  }
+
+  /** RMS of the composed heights over active cells, m. */
+  rms(): number {
+    let s = 0;
+    for (let i = 0; i < this.heights.length; i++) if (this.mask[i]) s += this.heights[i] * this.heights[i];
+    return Math.sqrt(s / (this.activeCount || 1));
+  }
+
+  wake(): void {
+    this.sleeping = false;
+    this.quietTime = 0;
+  }
+}

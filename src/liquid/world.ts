@@ -1,0 +1,477 @@
+// The LiquidWorld (MODEL.md §1–2): containers of volume liquid, the particle liquid in
+// flight between them, faucets (sources), sinks (drains) and spill accounting, advanced at a
+// fixed time step through an accumulator. Inputs (poses) are set before a step and results
+// read after it. Conservation: Σ volumes + in flight (+ remainders) + spilled + drained
+// = initial + sourced, to floating point. Units: SI (m, m³, s).
+
+import { Container, type ContainerSpec } from './container';
+import { lipHeight } from './geometry/shape';
+import type { Quat } from './math/quat';
+import { Rng } from './math/rng';
+import { Vec3 } from './math/vec3';
+import { ParticlePool } from './particles/pool';
+import { GRAVITY, weirExitSpeed, weirFlow } from './pouring/weir';
+import { StepTimer } from './step-timer';
+
+export interface WorldOptions {
+  /** fixed step, s (default 1/120) */
+  dt?: number;
+  particleCapacity?: number;
+  /** tracer channels carried by the liquid (≥ 3: linear RGB first) */
+  tracers?: number;
+  /** volume of one particle, m³ (1/N of MODEL.md); default 0.02 mL */
+  particleVolume?: number;
+  /** surface grid cells across a container's widest diameter */
+  gridN?: number;
+  seed?: number;
+  gravity?: number;
+}
+
+export interface FaucetSpec {
+  id: string;
+  position: Readonly<Vec3>;
+  /** flow when on, m³/s */
+  flow: number;
+  tracer?: ArrayLike<number>;
+  on?: boolean;
+}
+
+export interface SinkSpec {
+  id: string;
+  min: Readonly<Vec3>;
+  max: Readonly<Vec3>;
+}
+
+interface Faucet {
+  id: string;
+  position: Vec3;
+  flow: number;
+  conc: Float64Array;
+  on: boolean;
+  pending: number;
+}
+
+/** The most a frame may advance the world, s: a hidden tab or a stall never takes a giant step. */
+export const MAX_FRAME_DT = 0.1;
+/** surface kick per absorbed particle: dz = KICK · (particle volume / cell area) · min(speed, 3 m/s)/(1 m/s) */
+const KICK = 0.04;
+/** glass restitution and tangential friction for particles hitting the outside of glassware */
+const RESTITUTION = 0.15;
+const FRICTION = 0.6;
+
+const _p = new Vec3();
+const _l = new Vec3();
+const _o = new Vec3();
+const _t = new Vec3();
+const _w = new Vec3();
+
+export class LiquidWorld {
+  readonly dt: number;
+  readonly gravity: number;
+  readonly tracers: number;
+  readonly particleVolume: number;
+  readonly gridN: number;
+  readonly particles: ParticlePool;
+  readonly containers: Container[] = [];
+  private readonly byId = new Map<string, Container>();
+  private readonly faucets: Faucet[] = [];
+  private readonly sinks: SinkSpec[] = [];
+  private readonly rng: Rng;
+  time = 0;
+  steps = 0;
+  private accumulator = 0;
+  /** liquid at the start plus every source, m³ */
+  initial = 0;
+  sourced = 0;
+  spilled = 0;
+  drained = 0;
+  readonly spilledTracer: Float64Array;
+  readonly drainedTracer: Float64Array;
+  readonly sourcedTracer: Float64Array;
+  readonly initialTracer: Float64Array;
+  readonly timer = new StepTimer(1024);
+  maxSubsteps = 0;
+  private readonly scratchTracer: Float64Array;
+  private readonly scratchConc: Float64Array;
+
+  constructor(opts: WorldOptions = {}) {
+    this.dt = opts.dt ?? 1 / 120;
+    this.gravity = opts.gravity ?? GRAVITY;
+    this.tracers = Math.max(3, opts.tracers ?? 3);
+    this.particleVolume = opts.particleVolume ?? 2e-8;
+    this.gridN = opts.gridN ?? 32;
+    this.particles = new ParticlePool(opts.particleCapacity ?? 20000, this.tracers);
+    this.rng = new Rng(opts.seed ?? 1);
+    const K = this.tracers;
+    this.spilledTracer = new Float64Array(K);
+    this.drainedTracer = new Float64Array(K);
+    this.sourcedTracer = new Float64Array(K);
+    this.initialTracer = new Float64Array(K);
+    this.scratchTracer = new Float64Array(K);
+    this.scratchConc = new Float64Array(K);
+  }
+
+  addContainer(spec: ContainerSpec): Container {
+    if (this.byId.has(spec.id)) throw new Error(`duplicate container id ${JSON.stringify(spec.id)}`);
+    const c = new Container({ gridN: this.gridN, ...spec }, this.tracers);
+    this.containers.push(c);
+    this.byId.set(c.id, c);
+    this.initial += c.volume;
+    for (let k = 0; k < this.tracers; k++) this.initialTracer[k] += c.tracer[k];
+    return c;
+  }
+
+  container(id: string): Container {
+    const c = this.byId.get(id);
+    if (!c) throw new Error(`no container ${JSON.stringify(id)}`);
+    return c;
+  }
+
+  hasContainer(id: string): boolean {
+    return this.byId.has(id);
+  }
+
+  addFaucet(spec: FaucetSpec): void {
+    const conc = new Float64Array(this.tracers);
+    if (spec.tracer) for (let k = 0; k < this.tracers; k++) conc[k] = spec.tracer[k] ?? 0;
+    this.faucets.push({ id: spec.id, position: new Vec3().copy(spec.position), flow: Math.max(0, spec.flow), conc, on: spec.on ?? false, pending: 0 });
+  }
+
+  setFaucet(id: string, on: boolean, flow?: number): void {
+    const f = this.faucets.find((x) => x.id === id);
+    if (!f) throw new Error(`no faucet ${JSON.stringify(id)}`);
+    f.on = on;
+    if (flow !== undefined && flow >= 0 && Number.isFinite(flow)) f.flow = flow;
+  }
+
+  addSink(spec: SinkSpec): void {
+    this.sinks.push({ id: spec.id, min: new Vec3().copy(spec.min), max: new Vec3().copy(spec.max) });
+  }
+
+  /** Sets an object's pose; read at the next step. */
+  setPose(id: string, position: Readonly<Vec3>, orientation: Readonly<Quat>): void {
+    this.container(id).kin.setPose(position, orientation);
+  }
+
+  /**
+   * Releases liquid from a source at a point (a dropper's drop): `volume` m³ as particles of
+   * about the world's particle volume, with tracer concentrations `conc` (per m³).
+   */
+  emit(position: Readonly<Vec3>, velocity: Readonly<Vec3>, volume: number, conc: ArrayLike<number>): void {
+    if (!(volume > 0) || !position.isFinite()) return;
+    const n = Math.max(1, Math.round(volume / this.particleVolume));
+    const pv = volume / n;
+    let emitted = 0;
+    for (let i = 0; i < n; i++) {
+      const j = this.particles.spawn(
+        position.x + this.rng.signed() * 0.0008,
+        position.y + i * 0.0015,
+        position.z + this.rng.signed() * 0.0008,
+        velocity.x,
+        velocity.y,
+        velocity.z,
+        pv,
+        conc,
+      );
+      if (j >= 0) emitted += pv;
+    }
+    this.sourced += emitted;
+    for (let k = 0; k < this.tracers; k++) this.sourcedTracer[k] += (conc[k] ?? 0) * emitted;
+  }
+
+  /** Advances by a frame's wall time through the fixed-step accumulator. Returns the steps taken. */
+  advance(frameDt: number): number {
+    if (!(frameDt > 0)) return 0;
+    this.accumulator += Math.min(frameDt, MAX_FRAME_DT);
+    let n = 0;
+    while (this.accumulator >= this.dt) {
+      this.step();
+      this.accumulator -= this.dt;
+      n++;
+    }
+    return n;
+  }
+
+  /** One fixed step: kinematics → planes → pouring → particles → surfaces. */
+  step(): void {
+    const t0 = this.timer.now();
+    const dt = this.dt;
+    let maxSub = 0;
+    for (const c of this.containers) {
+      c.kin.update(dt);
+      c.updatePlane();
+      c.driveSurface(this.gravity);
+      this.pour(c, dt);
+    }
+    for (const f of this.faucets) this.runFaucet(f, dt);
+    this.stepParticles(dt);
+    for (const c of this.containers) {
+      c.updatePlane();
+      c.surface.step(dt);
+      maxSub = Math.max(maxSub, c.surface.lastSubsteps);
+    }
+    this.maxSubsteps = Math.max(this.maxSubsteps, maxSub);
+    this.time += dt;
+    this.steps++;
+    this.timer.record(this.timer.now() - t0);
+  }
+
+  /** Liquid above the capacity at the current tilt leaves over the lowest lip point (weir law). */
+  private pour(c: Container, dt: number): void {
+    c.outflowRate = 0;
+    c.head = 0;
+    const excess = c.volume + c.displaced - c.capacity;
+    if (excess > 1e-12 && c.volume > 0) {
+      const s = c.planeOffset;
+      const head = Math.max(0, s - c.lip.s);
+      const q = weirFlow(head, c.shape.weirWidth, this.gravity);
+      const out = Math.min(excess, c.volume, q * dt);
+      if (out > 0) {
+        c.withdraw(out, c.pendingTracer);
+        c.pending += out;
+        c.outflowRate = out / dt;
+        c.head = head;
+        c.updatePlane();
+      }
+    }
+    this.emitPending(c);
+  }
+
+  /** Turns a container's pending outflow into whole particles at its lip, keeping the remainder. */
+  private emitPending(c: Container): void {
+    const pv = this.particleVolume;
+    if (c.pending < pv) return;
+    const K = this.tracers;
+    const phi = c.lip.phi;
+    const shape = c.shape;
+    const r = shape.profile.radiusAt(shape.profile.height);
+    const cos = Math.cos(phi);
+    const sin = Math.sin(phi);
+    const speed = weirExitSpeed(c.head, this.gravity);
+    // Direction of the stream, horizontal: outward at the lip while nearly upright, turning
+    // to the way the mouth faces as the tilt passes 90°, and none when upside down.
+    _l.set(cos, 0, sin);
+    c.orientation.rotate(_l, _o);
+    _l.set(0, 1, 0);
+    c.orientation.rotate(_l, _t);
+    const upright = Math.max(0, _t.y);
+    _o.set(_t.x + _o.x * upright, 0, _t.z + _o.z * upright);
+    const dl = _o.length();
+    if (dl > 1) _o.scale(1 / dl);
+    _l.set(-sin, 0, cos);
+    c.orientation.rotate(_l, _t);
+    const width = shape.weirWidth;
+    const conc = this.scratchConc;
+    const inv = 1 / c.pending;
+    for (let k = 0; k < K; k++) conc[k] = c.pendingTracer[k] * inv;
+    const lipY = lipHeight(shape, phi);
+    const reach = r + shape.wall + 0.0015;
+    while (c.pending >= pv && !this.particles.full) {
+      const j = this.rng.signed() * 0.5 * width;
+      _l.set(cos * reach - sin * j * 0.3, lipY, sin * reach + cos * j * 0.3);
+      c.toWorld(_l, _p);
+      _p.y += Math.min(c.head, 0.01) * 0.5 * this.rng.next();
+      const sp = speed * (0.85 + 0.3 * this.rng.next());
+      const v = c.kin.velocity;
+      this.particles.spawn(_p.x, _p.y, _p.z, _o.x * sp + v.x + _t.x * this.rng.signed() * 0.02, v.y, _o.z * sp + v.z + _t.z * this.rng.signed() * 0.02, pv, conc);
+      c.pending -= pv;
+      for (let k = 0; k < K; k++) c.pendingTracer[k] -= conc[k] * pv;
+    }
+    if (c.pending < 1e-18) {
+      c.pending = 0;
+    }
+  }
+
+  private runFaucet(f: Faucet, dt: number): void {
+    if (!f.on || !(f.flow > 0)) return;
+    f.pending += f.flow * dt;
+    const pv = this.particleVolume;
+    while (f.pending >= pv && !this.particles.full) {
+      this.particles.spawn(f.position.x + this.rng.signed() * 0.002, f.position.y, f.position.z + this.rng.signed() * 0.002, 0, -0.4, 0, pv, f.conc);
+      f.pending -= pv;
+      this.sourced += pv;
+      for (let k = 0; k < this.tracers; k++) this.sourcedTracer[k] += f.conc[k] * pv;
+    }
+    // What the pool could not take stays in the tap, never counted as sourced.
+    if (this.particles.full) f.pending = Math.min(f.pending, pv);
+  }
+
+  private stepParticles(dt: number): void {
+    const P = this.particles;
+    const g = this.gravity;
+    const K = this.tracers;
+    let i = 0;
+    while (i < P.count) {
+      P.vy[i] -= g * dt;
+      const x0 = P.px[i];
+      const y0 = P.py[i];
+      const z0 = P.pz[i];
+      P.px[i] += P.vx[i] * dt;
+      P.py[i] += P.vy[i] * dt;
+      P.pz[i] += P.vz[i] * dt;
+      const x = P.px[i];
+      const y = P.py[i];
+      const z = P.pz[i];
+      if (!(Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z) && Number.isFinite(P.vx[i] + P.vy[i] + P.vz[i]))) {
+        // Never reached by valid input; kept so that a NaN can never spread. Counted as spilled.
+        P.px[i] = x0;
+        P.py[i] = y0;
+        P.pz[i] = z0;
+        this.spill(i);
+        continue;
+      }
+      let gone = false;
+      for (const s of this.sinks) {
+        if (x >= s.min.x && x <= s.max.x && y >= s.min.y && y <= s.max.y && z >= s.min.z && z <= s.max.z) {
+          this.drained += P.vol[i];
+          for (let k = 0; k < K; k++) this.drainedTracer[k] += P.tracer[i * K + k];
+          P.remove(i);
+          gone = true;
+          break;
+        }
+      }
+      if (gone) continue;
+      for (let ci = 0; ci < this.containers.length && !gone; ci++) {
+        gone = this.collide(this.containers[ci], i, y0);
+      }
+      if (gone) continue;
+      if (y <= 0 || y < -1 || Math.abs(x) > 20 || Math.abs(z) > 20 || y > 50) {
+        this.spill(i);
+        continue;
+      }
+      i++;
+    }
+  }
+
+  private spill(i: number): void {
+    const P = this.particles;
+    const K = this.tracers;
+    this.spilled += P.vol[i];
+    for (let k = 0; k < K; k++) this.spilledTracer[k] += P.tracer[i * K + k];
+    P.remove(i);
+  }
+
+  /** Particle i against container c: absorbed into its liquid, or pushed off its glass. Returns true if absorbed. */
+  private collide(c: Container, i: number, yPrevWorld: number): boolean {
+    const P = this.particles;
+    const bc = c.boundCentre;
+    const dx = P.px[i] - bc.x;
+    const dy = P.py[i] - bc.y;
+    const dz = P.pz[i] - bc.z;
+    const br = c.boundRadius;
+    if (dx * dx + dy * dy + dz * dz > br * br) return false;
+    _w.set(P.px[i], P.py[i], P.pz[i]);
+    c.toLocal(_w, _l);
+    const prof = c.shape.profile;
+    const H = prof.height;
+    const wall = c.shape.wall;
+    const rho = Math.hypot(_l.x, _l.z);
+    if (_l.y > H) return false;
+    const rIn = prof.radiusAt(Math.max(0, _l.y));
+    const n = c.up;
+    if (_l.y >= 0 && rho < rIn) {
+      // Inside the cavity: absorbed where it meets the liquid, the bottom or the inner wall.
+      const below = n.x * _l.x + n.y * _l.y + n.z * _l.z <= c.planeOffset;
+      if (below || _l.y < 0.001 || rho > rIn - 0.0005) {
+        this.absorbInto(c, i, _l.x, _l.z);
+        return true;
+      }
+      return false;
+    }
+    if (_l.y < 0) {
+      // Below the inside bottom: a fast particle may have crossed the base within one step,
+      // coming from the cavity above; then it is absorbed. Otherwise it is not this glass's.
+      _w.set(P.px[i] - P.vx[i] * this.dt, yPrevWorld, P.pz[i] - P.vz[i] * this.dt);
+      c.toLocal(_w, _p);
+      if (_p.y >= 0 && Math.hypot(_p.x, _p.z) < prof.radiusAt(_p.y)) {
+        this.absorbInto(c, i, _p.x, _p.z);
+        return true;
+      }
+      if (_l.y < -wall) return false;
+    }
+    if (rho < rIn + wall) {
+      // In the glass: push out through the nearer face (outside, or over the rim into the cavity).
+      const toOuter = rIn + wall - rho;
+      const toInner = rho - rIn;
+      const ux = rho > 1e-9 ? _l.x / rho : 1;
+      const uz = rho > 1e-9 ? _l.z / rho : 0;
+      let target: number;
+      if (_l.y > H - 0.003 && toInner < toOuter) target = rIn - 0.0008;
+      else target = rIn + wall + 0.0005;
+      _l.x = ux * target;
+      _l.z = uz * target;
+      c.toWorld(_l, _p);
+      P.px[i] = _p.x;
+      P.py[i] = _p.y;
+      P.pz[i] = _p.z;
+      // Reflect the velocity relative to the glass across the wall's normal (world).
+      _l.set(ux, 0, uz);
+      c.orientation.rotate(_l, _o);
+      const v = c.kin.velocity;
+      const rvx = P.vx[i] - v.x;
+      const rvy = P.vy[i] - v.y;
+      const rvz = P.vz[i] - v.z;
+      const sign = target > rIn ? 1 : -1;
+      const vn = (rvx * _o.x + rvy * _o.y + rvz * _o.z) * sign;
+      if (vn < 0) {
+        const tx = rvx - vn * sign * _o.x;
+        const ty = rvy - vn * sign * _o.y;
+        const tz = rvz - vn * sign * _o.z;
+        const nx = -RESTITUTION * vn * sign;
+        P.vx[i] = v.x + tx * (1 - FRICTION * 0.1) + nx * _o.x;
+        P.vy[i] = v.y + ty * (1 - FRICTION * 0.1) + nx * _o.y;
+        P.vz[i] = v.z + tz * (1 - FRICTION * 0.1) + nx * _o.z;
+      }
+    }
+    return false;
+  }
+
+  private absorbInto(c: Container, i: number, lx: number, lz: number): void {
+    const P = this.particles;
+    const speed = Math.min(3, Math.hypot(P.vx[i], P.vy[i], P.vz[i]));
+    const cell = c.surface.cell;
+    const kick = (KICK * P.vol[i] * speed) / (cell * cell);
+    c.absorb(P.vol[i], P.tracer, i * this.tracers, lx, lz, kick);
+    P.remove(i);
+  }
+
+  /** Conservation accounting, m³. */
+  totals(): { initial: number; sourced: number; inContainers: number; inFlight: number; spilled: number; drained: number; drift: number } {
+    let inC = 0;
+    let pend = 0;
+    for (const c of this.containers) {
+      inC += c.volume;
+      pend += c.pending;
+    }
+    const inFlight = this.particles.totalVolume() + pend;
+    const drift = inC + inFlight + this.spilled + this.drained - (this.initial + this.sourced);
+    return { initial: this.initial, sourced: this.sourced, inContainers: inC, inFlight, spilled: this.spilled, drained: this.drained, drift };
+  }
+
+  /** Tracer accounting per channel: (in containers + in flight + spilled + drained) − (initial + sourced). */
+  tracerDrift(out: Float64Array): Float64Array {
+    const K = this.tracers;
+    out.fill(0);
+    for (const c of this.containers) for (let k = 0; k < K; k++) out[k] += c.tracer[k] + c.pendingTracer[k];
+    this.particles.addTracerTotals(out);
+    for (let k = 0; k < K; k++) out[k] += this.spilledTracer[k] + this.drainedTracer[k] - this.initialTracer[k] - this.sourcedTracer[k];
+    return out;
+  }
+
+  /** Counts non-finite numbers anywhere in the model state. */
+  nanCount(): number {
+    let n = 0;
+    const bad = (v: number) => (Number.isFinite(v) ? 0 : 1);
+    const P = this.particles;
+    for (let i = 0; i < P.count; i++) n += bad(P.px[i]) + bad(P.py[i]) + bad(P.pz[i]) + bad(P.vx[i]) + bad(P.vy[i]) + bad(P.vz[i]) + bad(P.vol[i]);
+    for (let i = 0; i < P.count * this.tracers; i++) n += bad(P.tracer[i]);
+    for (const c of this.containers) {
+      n += bad(c.volume) + bad(c.planeOffset) + bad(c.capacity) + bad(c.level) + bad(c.pending);
+      for (const v of c.tracer) n += bad(v);
+      const h = c.surface.heights;
+      for (let i = 0; i < h.length; i++) n += bad(h[i]) + bad(c.surface.w[i]) + bad(c.surface.wPrev[i]);
+    }
+    n += bad(this.spilled) + bad(this.drained) + bad(this.sourced);
+    return n;
+  }
+}
