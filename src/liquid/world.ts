@@ -91,7 +91,6 @@ export class LiquidWorld {
   readonly initialTracer: Float64Array;
   readonly timer = new StepTimer(1024);
   maxSubsteps = 0;
-  private readonly scratchTracer: Float64Array;
   private readonly scratchConc: Float64Array;
 
   constructor(opts: WorldOptions = {}) {
@@ -107,7 +106,6 @@ export class LiquidWorld {
     this.drainedTracer = new Float64Array(K);
     this.sourcedTracer = new Float64Array(K);
     this.initialTracer = new Float64Array(K);
-    this.scratchTracer = new Float64Array(K);
     this.scratchConc = new Float64Array(K);
   }
 

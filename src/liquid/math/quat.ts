@@ -109,7 +109,7 @@ export class Quat {
 
   /** Angle in radians between the local +y axis, rotated into the world, and world +y. */
   tiltAngle(): number {
-    const { x, y, z, w } = this;
+    const { x, z } = this;
     const upY = 1 - 2 * (x * x + z * z);
     return Math.acos(Math.max(-1, Math.min(1, upY)));
   }

@@ -183,7 +183,7 @@ export class Heightfield {
         let z = zc + damp * (zc - wPrev[i]) + c2 * (e + wv + n + so - 4 * zc);
         if (z > lim) z = lim;
         else if (z < -lim) z = -lim;
-        else if (z !== z) z = 0;
+        else if (Number.isNaN(z)) z = 0;
         next[i] = z;
         sum += z;
       }
