@@ -1,0 +1,137 @@
+// The cheap checks that run before zod (issue 7, bad input): the size of the text, JSON syntax
+// with a line and column, and one iterative walk of the parsed value for depth, array and
+// string sizes, and prototype-pollution keys. None of them recurses, so no input can blow the
+// stack, and each stops at the first problem, so a huge array costs nothing to reject.
+
+import { type ExperimentIssue, formatPath } from './errors';
+import { FORBIDDEN_KEYS, LIMITS } from './limits';
+
+/** JSON.parse with the syntax error's line and column, or null and an issue. */
+export function parseJsonText(text: string): { value: unknown } | { issue: ExperimentIssue } {
+  if (text.length > LIMITS.maxTextLength) {
+    return { issue: { path: '(root)', message: `the file is ${text.length} characters long; the limit is ${LIMITS.maxTextLength}` } };
+  }
+  try {
+    return { value: JSON.parse(text) };
+  } catch (e) {
+    const msg = e instanceof Error ? e.message : String(e);
+    if (e instanceof RangeError) return { issue: { path: '(root)', message: `nesting too deep (more than ${LIMITS.maxDepth} levels)` } };
+    const m = /position (\d+)/.exec(msg);
+    const pos = m ? Number(m[1]) : findSyntaxError(text);
+    const short = msg.replace(/, ".*" is not valid JSON$/s, '').replace(/ in JSON at position \d+.*$/s, '');
+    return { issue: { path: '(root)', message: `invalid JSON at ${lineCol(text, pos)}: ${short}` } };
+  }
+}
+
+function lineCol(text: string, pos: number): string {
+  let line = 1;
+  let col = 1;
+  for (let i = 0; i < pos && i < text.length; i++) {
+    if (text.charCodeAt(i) === 10) {
+      line++;
+      col = 1;
+    } else col++;
+  }
+  return `line ${line}, column ${col}`;
+}
+
+/**
+ * The offset of the first character where `text` stops being JSON, for the messages V8 gives
+ * without a position. A rough scanner: it tracks strings and brackets, and reports the first
+ * token that cannot follow the one before it.
+ */
+function findSyntaxError(text: string): number {
+  const stack: string[] = [];
+  // what may come next: 'value', 'key', 'colon', 'comma'
+  let expect = 'value';
+  let i = 0;
+  const n = text.length;
+  while (i < n) {
+    const c = text[i];
+    if (c === ' ' || c === '\n' || c === '\r' || c === '\t') {
+      i++;
+      continue;
+    }
+    if (expect === 'comma') {
+      const top = stack[stack.length - 1];
+      if (c === ',' && top) expect = top === '{' ? 'key' : 'value';
+      else if ((c === '}' && top === '{') || (c === ']' && top === '[')) stack.pop();
+      else return i;
+      if (stack.length === 0 && (c === '}' || c === ']')) expect = 'end';
+      i++;
+      continue;
+    }
+    if (expect === 'end') return i;
+    if (expect === 'colon') {
+      if (c !== ':') return i;
+      expect = 'value';
+      i++;
+      continue;
+    }
+    if (c === '"') {
+      const start = i;
+      i++;
+      while (i < n && text[i] !== '"') i += text[i] === '\\' ? 2 : 1;
+      if (i >= n) return start;
+      i++;
+      expect = expect === 'key' ? 'colon' : stack.length ? 'comma' : 'end';
+      continue;
+    }
+    if (expect === 'key') {
+      if (c === '}' && text.slice(0, i).trimEnd().endsWith('{')) {
+        stack.pop();
+        expect = stack.length ? 'comma' : 'end';
+        i++;
+        continue;
+      }
+      return i;
+    }
+    if (c === '{' || c === '[') {
+      stack.push(c);
+      expect = c === '{' ? 'key' : 'value';
+      i++;
+      continue;
+    }
+    if (c === ']' && stack[stack.length - 1] === '[' && text.slice(0, i).trimEnd().endsWith('[')) {
+      stack.pop();
+      expect = stack.length ? 'comma' : 'end';
+      i++;
+      continue;
+    }
+    const m = /^(?:-?(?:0|[1-9]\d*)(?:\.\d+)?(?:[eE][+-]?\d+)?|true|false|null)/.exec(text.slice(i, i + 400));
+    if (!m) return i;
+    i += m[0].length;
+    expect = stack.length ? 'comma' : 'end';
+  }
+  return n;
+}
+
+/** Walks the parsed JSON without recursion; returns the first structural problem or null. */
+export function checkStructure(root: unknown): ExperimentIssue | null {
+  type Entry = { v: unknown; path: PropertyKey[]; depth: number };
+  const stack: Entry[] = [{ v: root, path: [], depth: 0 }];
+  let nodes = 0;
+  while (stack.length > 0) {
+    const { v, path, depth } = stack.pop()!;
+    if (++nodes > LIMITS.maxNodes) return { path: formatPath(path), message: `too many values in the file (more than ${LIMITS.maxNodes})` };
+    if (typeof v === 'string') {
+      if (v.length > LIMITS.maxStringLength) return { path: formatPath(path), message: `string too long (${v.length} characters; the limit is ${LIMITS.maxStringLength})` };
+      continue;
+    }
+    if (v === null || typeof v !== 'object') continue;
+    if (depth >= LIMITS.maxDepth) return { path: formatPath(path.slice(0, LIMITS.maxDepth)), message: `nesting too deep (more than ${LIMITS.maxDepth} levels)` };
+    if (Array.isArray(v)) {
+      if (v.length > LIMITS.maxArrayLength) return { path: formatPath(path), message: `array too long (${v.length} entries; the limit is ${LIMITS.maxArrayLength})` };
+      for (let i = v.length - 1; i >= 0; i--) stack.push({ v: v[i], path: [...path, i], depth: depth + 1 });
+      continue;
+    }
+    const keys = Object.keys(v);
+    if (keys.length > LIMITS.maxObjectKeys) return { path: formatPath(path), message: `object has too many keys (${keys.length}; the limit is ${LIMITS.maxObjectKeys})` };
+    for (const k of keys) {
+      if (FORBIDDEN_KEYS.has(k)) return { path: formatPath([...path, k]), message: `the key "${k}" is not allowed` };
+      if (k.length > LIMITS.maxStringLength) return { path: formatPath(path), message: 'key too long' };
+    }
+    for (let i = keys.length - 1; i >= 0; i--) stack.push({ v: (v as Record<string, unknown>)[keys[i]], path: [...path, keys[i]], depth: depth + 1 });
+  }
+  return null;
+}

@@ -1,0 +1,318 @@
+// parseExperiment: text → a validated, normalised Experiment in SI. Four stages, each
+// reporting every problem with the file name and the JSON path (errors.ts):
+//   1. guard.ts: size, JSON syntax (line and column), depth, sizes, `__proto__` keys;
+//   2. the zod schema (schema.ts);
+//   3. cross-references: unique ids, ids that exist, stockroom solutions, capacities;
+//   4. the schedule: no two actions move one object at the same time.
+
+import type { z } from 'zod';
+import { beaker, type ContainerShape, cylinder, erlenmeyer, graduatedCylinder, PRESETS, type PresetName, testTube } from '../liquid/geometry/shape';
+import { Quat, tiltQuat } from '../liquid/math/quat';
+import { Vec3 } from '../liquid/math/vec3';
+import { ExperimentError, type ExperimentIssue, formatPath } from './errors';
+import { checkStructure, parseJsonText } from './guard';
+import type { ActionBody, ActionSpec, ContainerSpec, ContentsSpec, DropperSpec, Experiment, FrameSpec, RodSpec } from './model';
+import { ACTION_KINDS, type ContainerData, type ContentsData, ExperimentFile, type ExperimentFileData, type OrientationData, type ShapeData } from './schema';
+import { actionDuration, actionObjects, DRIP_INTERVAL_S, FAUCET_FLOW } from './timing';
+
+/** The stockroom ids accepted when the caller gives none (issue 5). */
+export const DEFAULT_KNOWN_SOLUTIONS: readonly string[] = [
+  'HCl', 'NaOH', 'CH3COOH', 'NH3', 'NaCl', 'AgNO3', 'Pb(NO3)2', 'KI', 'CuSO4', 'FeCl3', 'KSCN',
+  'Na2CO3', 'BaCl2', 'Na2SO4', 'KMnO4', 'water', 'phenolphthalein', 'BTB', 'methyl-orange',
+  'methyl-red', 'universal',
+];
+
+export interface ParseOptions {
+  /** the stockroom's solution ids (default DEFAULT_KNOWN_SOLUTIONS) */
+  knownSolutions?: readonly string[];
+}
+
+const MM = 1e-3;
+const ML = 1e-6;
+const DEG = Math.PI / 180;
+const DROP_M3 = 0.05 * ML;
+const ROD_LENGTH = 0.2;
+const ROD_RADIUS = 0.003;
+
+export function parseExperiment(text: string, fileName: string, opts: ParseOptions = {}): Experiment {
+  const parsed = parseJsonText(text);
+  if ('issue' in parsed) throw new ExperimentError(fileName, [parsed.issue]);
+  const structural = checkStructure(parsed.value);
+  if (structural) throw new ExperimentError(fileName, [structural]);
+  const result = ExperimentFile.safeParse(parsed.value);
+  if (!result.success) throw new ExperimentError(fileName, zodIssues(result.error));
+  return normalise(result.data, fileName, opts.knownSolutions ?? DEFAULT_KNOWN_SOLUTIONS);
+}
+
+function zodIssues(err: z.ZodError): ExperimentIssue[] {
+  const out: ExperimentIssue[] = [];
+  for (const i of err.issues) {
+    if (i.code === 'unrecognized_keys') {
+      for (const k of i.keys) out.push({ path: formatPath([...i.path, k]), message: 'unknown field' });
+      continue;
+    }
+    if (i.code === 'invalid_union' && 'note' in i && i.note === 'No matching discriminator') {
+      const opts = 'options' in i && Array.isArray(i.options) ? i.options.map((o) => JSON.stringify(o)).join(', ') : '';
+      out.push({ path: formatPath(i.path), message: `expected one of ${opts}` });
+      continue;
+    }
+    out.push({ path: formatPath(i.path), message: i.message.replace(/^Invalid input: /, '') });
+  }
+  return out;
+}
+
+class Issues {
+  readonly list: ExperimentIssue[] = [];
+  add(path: readonly PropertyKey[], message: string): void {
+    this.list.push({ path: formatPath(path), message });
+  }
+}
+
+function normalise(d: ExperimentFileData, fileName: string, known: readonly string[]): Experiment {
+  const issues = new Issues();
+  const knownSet = new Set(known);
+  const kinds = new Map<string, { kind: 'container' | 'dropper' | 'rod'; path: string }>();
+  const claim = (id: string, kind: 'container' | 'dropper' | 'rod', path: PropertyKey[]) => {
+    const prev = kinds.get(id);
+    if (prev) issues.add(path, `duplicate id "${id}" (already used by ${prev.path})`);
+    else kinds.set(id, { kind, path: formatPath(path) });
+  };
+  const solution = (id: string, path: PropertyKey[]) => {
+    if (!knownSet.has(id)) issues.add(path, `unknown solution "${id}" (the stockroom has ${known.join(', ')})`);
+  };
+
+  const containers: ContainerSpec[] = [];
+  d.containers.forEach((c, i) => {
+    const p = ['containers', i];
+    claim(c.id, 'container', [...p, 'id']);
+    const shape = buildShape(c, p, issues);
+    if (c.position_mm[1] < 0) issues.add([...p, 'position_mm', 1], 'expected y ≥ 0 (the bench top is y = 0)');
+    const contents = buildContents(c, p, issues, solution);
+    if (shape && contents.volume > shape.profile.totalVolume * (1 + 1e-9)) {
+      issues.add([...p, 'contents', 'volume_mL'], `${fmt(contents.volume / ML)} mL is more than the container holds (${fmt(shape.profile.totalVolume / ML)} mL)`);
+    }
+    const q = orientation(c, p, issues) ?? new Quat();
+    if (shape) containers.push({ id: c.id, shape, preset: (c.preset as PresetName | undefined) ?? null, pose: { position: mm(c.position_mm), quaternion: q }, contents });
+  });
+
+  const box = benchBox(d);
+  const droppers: DropperSpec[] = (d.droppers ?? []).map((dr, i) => {
+    const p = ['droppers', i];
+    claim(dr.id, 'dropper', [...p, 'id']);
+    solution(dr.solution, [...p, 'solution']);
+    const rest = dr.position_mm ? mm(dr.position_mm) : new Vec3(box.minX + i * 0.04, 0.02, box.minZ - 0.12);
+    return { id: dr.id, solution: dr.solution, concM: dr.conc_M ?? null, color: dr.color ? hex6(dr.color) : null, dropVolume: dr.drop_mL ? dr.drop_mL * ML : DROP_M3, pose: { position: rest, quaternion: new Quat() } };
+  });
+
+  const rodData = d.rods ?? [{ id: 'rod' }];
+  const rods: RodSpec[] = rodData.map((r, i) => {
+    const p = ['rods', i];
+    claim(r.id, 'rod', [...p, 'id']);
+    const rest = r.position_mm ? mm(r.position_mm) : new Vec3(box.maxX + 0.12 + i * 0.03, 0, box.minZ - 0.12);
+    return { id: r.id, length: (r.length_mm ?? ROD_LENGTH / MM) * MM, radius: (r.radius_mm ?? ROD_RADIUS / MM) * MM, pose: { position: rest, quaternion: new Quat() } };
+  });
+
+  const ref = (id: string, want: readonly ('container' | 'dropper' | 'rod')[], path: PropertyKey[]) => {
+    const k = kinds.get(id);
+    if (!k) {
+      const ids = [...kinds.entries()].filter(([, v]) => want.includes(v.kind)).map(([n]) => n);
+      issues.add(path, `unknown ${want.join(' or ')} "${id}" (have ${ids.join(', ') || 'none'})`);
+    } else if (!want.includes(k.kind)) issues.add(path, `"${id}" is a ${k.kind}; expected a ${want.join(' or ')}`);
+  };
+
+  const actions: ActionSpec[] = [];
+  let prevEnd = 0;
+  (d.actions ?? []).forEach((a, i) => {
+    const p = ['actions', i];
+    const present = ACTION_KINDS.filter((k) => a[k] !== undefined);
+    if (present.length !== 1) {
+      issues.add(p, present.length === 0 ? `expected one of ${ACTION_KINDS.join(', ')}` : `expected exactly one action, got ${present.join(' and ')}`);
+      return;
+    }
+    const body = buildAction(a, present[0], [...p, present[0]], issues, ref, rods[0]?.id ?? 'rod');
+    if (!body) return;
+    const start = a.at_s ?? prevEnd;
+    const end = start + actionDuration(body);
+    prevEnd = end;
+    actions.push({ ...body, index: i, start, end });
+  });
+
+  // Two actions may not move one object at once.
+  const busy = new Map<string, ActionSpec>();
+  const byStart = [...actions].sort((x, y) => x.start - y.start || x.index - y.index);
+  for (const a of byStart) {
+    for (const obj of actionObjects(a)) {
+      const b = busy.get(obj);
+      if (b && a.start < b.end - 1e-9) {
+        issues.add(['actions', a.index, 'at_s'], `starts at ${fmt(a.start)} s, but "${obj}" is busy with actions[${b.index}] (${b.kind}) until ${fmt(b.end)} s`);
+      } else busy.set(obj, a);
+    }
+  }
+  const lastEnd = actions.reduce((m, a) => Math.max(m, a.end), 0);
+  if (issues.list.length > 0) throw new ExperimentError(fileName, issues.list);
+  return { fileName, title: d.title ?? '', untilS: d.until_s ?? Math.max(1, lastEnd + 2), containers, droppers, rods, actions };
+}
+
+function buildShape(c: ContainerData, p: PropertyKey[], issues: Issues): ContainerShape | null {
+  if ((c.preset === undefined) === (c.shape === undefined)) {
+    issues.add(p, c.preset === undefined ? 'expected "preset" or "shape"' : 'expected "preset" or "shape", not both');
+    return null;
+  }
+  if (c.preset !== undefined) return PRESETS[c.preset as PresetName]();
+  const s = c.shape as ShapeData;
+  const w = s.wall_mm !== undefined ? s.wall_mm * MM : undefined;
+  try {
+    switch (s.kind) {
+      case 'cylinder':
+        return cylinder({ radius: s.inner_radius_mm * MM, height: s.height_mm * MM }, w);
+      case 'beaker':
+        return beaker({ radius: s.inner_radius_mm * MM, height: s.height_mm * MM, spoutDepth: s.spout_depth_mm !== undefined ? s.spout_depth_mm * MM : undefined }, w);
+      case 'erlenmeyer':
+        if (s.neck_radius_mm > s.base_radius_mm) {
+          issues.add([...p, 'shape', 'neck_radius_mm'], 'expected a neck no wider than the base');
+          return null;
+        }
+        return erlenmeyer({ baseRadius: s.base_radius_mm * MM, neckRadius: s.neck_radius_mm * MM, coneHeight: s.cone_height_mm * MM, neckHeight: s.neck_height_mm * MM }, w);
+      case 'test-tube':
+        return testTube({ radius: s.inner_radius_mm * MM, height: s.height_mm * MM }, w);
+      case 'graduated-cylinder':
+        return graduatedCylinder({ radius: s.inner_radius_mm * MM, height: s.height_mm * MM }, w);
+    }
+  } catch (e) {
+    issues.add([...p, 'shape'], `impossible dimensions (${e instanceof Error ? e.message : String(e)})`);
+    return null;
+  }
+}
+
+function buildContents(c: ContainerData, p: PropertyKey[], issues: Issues, solution: (id: string, path: PropertyKey[]) => void): ContentsSpec {
+  const k: ContentsData = c.contents ?? {};
+  const cp = [...p, 'contents'];
+  if (c.inflow_color !== undefined && k.inflow_color !== undefined) issues.add([...cp, 'inflow_color'], 'given twice (also on the container)');
+  const inflow = k.inflow_color ?? c.inflow_color;
+  const out: ContentsSpec = { volume: 0, color: k.color ? hex6(k.color) : null, parts: [], inflowColor: inflow ? hex6(inflow) : null };
+  if (k.mix) {
+    for (const f of ['volume_mL', 'solution', 'conc_M'] as const) if (k[f] !== undefined) issues.add([...cp, f], 'not allowed with "mix" (give it in each part)');
+    k.mix.forEach((m, j) => {
+      solution(m.solution, [...cp, 'mix', j, 'solution']);
+      out.parts.push({ solution: m.solution, concM: m.conc_M ?? null, volume: m.volume_mL * ML });
+      out.volume += m.volume_mL * ML;
+    });
+    return out;
+  }
+  if (c.contents === undefined) return out;
+  if (k.volume_mL === undefined) {
+    issues.add([...cp, 'volume_mL'], 'expected a volume in mL');
+    return out;
+  }
+  out.volume = k.volume_mL * ML;
+  if (k.solution !== undefined) solution(k.solution, [...cp, 'solution']);
+  else if (k.conc_M !== undefined) issues.add([...cp, 'conc_M'], 'a concentration needs a "solution"');
+  if (out.volume > 0) out.parts.push({ solution: k.solution ?? 'water', concM: k.conc_M ?? null, volume: out.volume });
+  return out;
+}
+
+function buildAction(
+  a: ExperimentFileData['actions'] extends (infer T)[] | undefined ? T : never,
+  kind: (typeof ACTION_KINDS)[number],
+  p: PropertyKey[],
+  issues: Issues,
+  ref: (id: string, want: readonly ('container' | 'dropper' | 'rod')[], path: PropertyKey[]) => void,
+  defaultRod: string,
+): ActionBody | null {
+  const G = ['container'] as const;
+  const ANY = ['container', 'rod', 'dropper'] as const;
+  switch (kind) {
+    case 'pour': {
+      const b = a.pour!;
+      ref(b.from, G, [...p, 'from']);
+      ref(b.into, G, [...p, 'into']);
+      if (b.from === b.into) issues.add([...p, 'into'], 'a container cannot pour into itself');
+      return { kind, from: b.from, into: b.into, tilt: b.tilt_deg * DEG, hold: b.for_s, azimuth: b.azimuth_deg !== undefined ? b.azimuth_deg * DEG : null };
+    }
+    case 'move': {
+      const b = a.move!;
+      ref(b.object, ANY, [...p, 'object']);
+      return { kind, object: b.object, to: mm(b.to_mm), over: b.over_s, quaternion: orientation(b, p, issues) };
+    }
+    case 'tilt': {
+      const b = a.tilt!;
+      ref(b.container, G, [...p, 'container']);
+      return { kind, container: b.container, tilt: b.tilt_deg * DEG, azimuth: b.azimuth_deg !== undefined ? b.azimuth_deg * DEG : null, over: b.over_s };
+    }
+    case 'wait':
+      return { kind, for: a.wait!.for_s };
+    case 'shake': {
+      const b = a.shake!;
+      ref(b.container, G, [...p, 'container']);
+      const ax = b.axis ?? 'x';
+      const axis = ax === 'x' ? new Vec3(1, 0, 0) : ax === 'y' ? new Vec3(0, 1, 0) : ax === 'z' ? new Vec3(0, 0, 1) : new Vec3(ax[0], ax[1], ax[2]);
+      if (!(axis.length() > 1e-6)) issues.add([...p, 'axis'], 'expected a non-zero direction');
+      return { kind, container: b.container, amplitude: b.amplitude_mm * MM, hz: b.hz, for: b.for_s, axis: axis.normalize() };
+    }
+    case 'keyframes': {
+      const b = a.keyframes!;
+      ref(b.object, ANY, [...p, 'object']);
+      const frames: FrameSpec[] = [];
+      b.frames.forEach((f, j) => {
+        if (j > 0 && !(f.t_s > b.frames[j - 1].t_s)) issues.add([...p, 'frames', j, 't_s'], `expected a time after the previous frame's (${b.frames[j - 1].t_s} s)`);
+        frames.push({ t: f.t_s, position: mm(f.position_mm), quaternion: orientation(f, [...p, 'frames', j], issues) });
+      });
+      return { kind, object: b.object, frames };
+    }
+    case 'stir': {
+      const b = a.stir!;
+      ref(b.in, G, [...p, 'in']);
+      const rod = b.rod ?? defaultRod;
+      ref(rod, ['rod'], [...p, 'rod']);
+      return { kind, in: b.in, rod, turnsPerS: b.turns_per_s, direction: b.direction, radius: b.radius_mm * MM, for: b.for_s, depth: b.depth_mm !== undefined ? b.depth_mm * MM : null };
+    }
+    case 'drip': {
+      const b = a.drip!;
+      ref(b.from, ['dropper'], [...p, 'from']);
+      ref(b.into, G, [...p, 'into']);
+      return { kind, from: b.from, into: b.into, drops: b.drops, interval: b.interval_s ?? DRIP_INTERVAL_S };
+    }
+    case 'faucet': {
+      const b = a.faucet!;
+      return { kind, on: b.on, flow: b.flow_mL_s !== undefined ? b.flow_mL_s * ML : FAUCET_FLOW };
+    }
+  }
+}
+
+/** The orientation a file gives, or null when it gives none. */
+function orientation(o: OrientationData, p: PropertyKey[], issues: Issues): Quat | null {
+  const euler = o.tilt_deg !== undefined || o.azimuth_deg !== undefined || o.yaw_deg !== undefined;
+  if (o.quaternion) {
+    if (euler) issues.add([...p, 'quaternion'], 'give a quaternion or tilt_deg/azimuth_deg/yaw_deg, not both');
+    const [x, y, z, w] = o.quaternion;
+    return new Quat(x, y, z, w).normalize();
+  }
+  if (!euler) return null;
+  return tiltQuat((o.tilt_deg ?? 0) * DEG, (o.azimuth_deg ?? 0) * DEG, (o.yaw_deg ?? 0) * DEG);
+}
+
+function benchBox(d: ExperimentFileData) {
+  let minX = 0;
+  let maxX = 0;
+  let minZ = 0;
+  for (const c of d.containers) {
+    minX = Math.min(minX, c.position_mm[0] * MM);
+    maxX = Math.max(maxX, c.position_mm[0] * MM);
+    minZ = Math.min(minZ, c.position_mm[2] * MM);
+  }
+  return { minX, maxX, minZ };
+}
+
+function mm(v: readonly [number, number, number]): Vec3 {
+  return new Vec3(v[0] * MM, v[1] * MM, v[2] * MM);
+}
+
+/** '#abc' → '#aabbcc', lower case. */
+export function hex6(c: string): string {
+  const s = c.toLowerCase();
+  return s.length === 4 ? `#${s[1]}${s[1]}${s[2]}${s[2]}${s[3]}${s[3]}` : s;
+}
+
+function fmt(x: number): string {
+  return String(Math.round(x * 1000) / 1000);
+}

@@ -1,0 +1,245 @@
+// The zod schema of an experiment file (issue 2 "Experiment files and the CLI", issue 3 stir
+// and rod keyframes, issue 5 solutions, droppers and drips). The file is in lab units: mm, mL,
+// degrees, seconds. Objects are strict: an unknown key is an error naming its path, so a typo
+// never passes silently. Names may be added here but never renamed: teachers' files use them.
+// Cross-references (ids, stockroom solutions, overlapping actions) are checked in load.ts.
+
+import { z } from 'zod';
+import { PRESET_NAMES } from '../liquid/geometry/shape';
+import { LIMITS } from './limits';
+
+const between = (min: number, max: number, what = 'number') => {
+  const msg = `expected ${what} between ${min} and ${max}`;
+  return z.number({ error: msg }).min(min, msg).max(max, msg);
+};
+const positive = (max: number, what = 'number') => {
+  const msg = `expected ${what} greater than 0 and at most ${max}`;
+  return z.number({ error: msg }).gt(0, msg).max(max, msg);
+};
+const count = (min: number, max: number) => {
+  const msg = `expected a whole number between ${min} and ${max}`;
+  return z.number({ error: msg }).int(msg).min(min, msg).max(max, msg);
+};
+
+const idMsg = `expected an id: 1 to ${LIMITS.maxIdLength} letters, digits, '_', '-' or '.'`;
+export const Id = z.string({ error: idMsg }).regex(/^[A-Za-z0-9_.-]+$/, idMsg).max(LIMITS.maxIdLength, idMsg);
+
+const colorMsg = 'expected an sRGB hex colour like "#3a7bd5"';
+export const Color = z.string({ error: colorMsg }).regex(/^#(?:[0-9a-fA-F]{3}|[0-9a-fA-F]{6})$/, colorMsg);
+
+const C = LIMITS.maxCoord_mm;
+const coord = between(-C, C);
+export const Vec3mm = z.tuple([coord, coord, coord], { error: 'expected [x, y, z] in mm' });
+const qc = between(-1, 1);
+export const Quaternion = z
+  .tuple([qc, qc, qc, qc], { error: 'expected a quaternion [x, y, z, w]' })
+  .refine((q) => Math.hypot(...q) > 1e-6, 'expected a non-zero quaternion');
+
+const Time = between(0, LIMITS.maxTime_s, 'seconds');
+const Duration = between(0, LIMITS.maxTime_s, 'seconds');
+const Tilt = between(0, 180, 'number');
+const Azimuth = between(-360, 360, 'number');
+const Mm = (max: number) => positive(max, 'mm');
+const Volume = between(0, 10_000, 'mL');
+const Conc = between(0, 20, 'mol/L');
+
+export const Orientation = {
+  /** tips the axis from vertical, deg */
+  tilt_deg: Tilt.optional(),
+  /** the world direction the axis tips toward, deg from +x toward +z */
+  azimuth_deg: Azimuth.optional(),
+  /** turns the object about its own axis first, deg (the spout's direction) */
+  yaw_deg: Azimuth.optional(),
+  /** [x, y, z, w]; instead of tilt_deg/azimuth_deg/yaw_deg */
+  quaternion: Quaternion.optional(),
+};
+
+// ---- glassware ----------------------------------------------------------------------------
+const wall_mm = between(0.3, 10, 'mm').optional();
+const RoundDims = { inner_radius_mm: Mm(500), height_mm: Mm(2000), wall_mm };
+export const Shape = z.discriminatedUnion('kind', [
+  z.strictObject({ kind: z.literal('cylinder'), ...RoundDims }),
+  z.strictObject({
+    kind: z.literal('beaker'),
+    ...RoundDims,
+    spout_depth_mm: between(0, 50, 'mm').optional(),
+  }),
+  z.strictObject({
+    kind: z.literal('erlenmeyer'),
+    base_radius_mm: Mm(500),
+    neck_radius_mm: Mm(500),
+    cone_height_mm: Mm(2000),
+    neck_height_mm: Mm(2000),
+    wall_mm,
+  }),
+  z.strictObject({ kind: z.literal('test-tube'), ...RoundDims }),
+  z.strictObject({ kind: z.literal('graduated-cylinder'), ...RoundDims }),
+]);
+
+const presetMsg = `expected one of the presets ${PRESET_NAMES.join(', ')}`;
+export const Preset = z.enum(PRESET_NAMES as [string, ...string[]], { error: presetMsg });
+
+const SolutionId = z.string({ error: 'expected a stockroom solution id' }).min(1).max(LIMITS.maxIdLength);
+
+export const MixPart = z.strictObject({
+  solution: SolutionId,
+  conc_M: Conc.optional(),
+  volume_mL: Volume,
+});
+
+/**
+ * One of three forms (checked in load.ts, so that the error names the field):
+ * `{ volume_mL, color }` coloured water; `{ solution, conc_M?, volume_mL, color? }`;
+ * `{ mix: [{ solution, conc_M?, volume_mL }, …], color? }`.
+ */
+export const Contents = z.strictObject({
+  volume_mL: Volume.optional(),
+  color: Color.optional(),
+  solution: SolutionId.optional(),
+  conc_M: Conc.optional(),
+  mix: z.array(MixPart).min(1).max(LIMITS.maxMixParts).optional(),
+  /** the colour that liquid flowing into this container is drawn with, when it has none */
+  inflow_color: Color.optional(),
+});
+
+export const Container = z.strictObject({
+  id: Id,
+  preset: Preset.optional(),
+  shape: Shape.optional(),
+  position_mm: Vec3mm,
+  ...Orientation,
+  contents: Contents.optional(),
+  inflow_color: Color.optional(),
+});
+
+export const Dropper = z.strictObject({
+  id: Id,
+  solution: SolutionId,
+  conc_M: Conc.optional(),
+  color: Color.optional(),
+  /** one drop's volume, mL (default 0.05) */
+  drop_mL: between(0.005, 1, 'mL').optional(),
+  /** where the dropper rests, tip position, mm (default: a rack behind the bench) */
+  position_mm: Vec3mm.optional(),
+});
+
+export const Rod = z.strictObject({
+  id: Id,
+  /** where the rod rests, its bottom tip, mm */
+  position_mm: Vec3mm.optional(),
+  length_mm: between(20, 1000, 'mm').optional(),
+  radius_mm: between(0.5, 20, 'mm').optional(),
+});
+
+// ---- actions -------------------------------------------------------------------------------
+export const Pour = z.strictObject({
+  from: Id,
+  into: Id,
+  tilt_deg: Tilt,
+  for_s: Duration,
+  /** the direction of the pour, deg: from the lip toward the centre of `into` (default: from where `from` starts) */
+  azimuth_deg: Azimuth.optional(),
+});
+
+export const Move = z.strictObject({
+  object: Id,
+  to_mm: Vec3mm,
+  over_s: Duration,
+  ...Orientation,
+});
+
+export const Tilt_ = z.strictObject({
+  container: Id,
+  tilt_deg: Tilt,
+  azimuth_deg: Azimuth.optional(),
+  over_s: Duration,
+});
+
+export const Wait = z.strictObject({ for_s: Duration });
+
+export const Axis = z.union([z.enum(['x', 'y', 'z']), z.tuple([between(-1, 1), between(-1, 1), between(-1, 1)])], {
+  error: 'expected "x", "y", "z" or a direction [x, y, z]',
+});
+
+export const Shake = z.strictObject({
+  container: Id,
+  amplitude_mm: between(0, 100, 'mm'),
+  hz: between(0, 30, 'Hz'),
+  for_s: Duration,
+  axis: Axis.optional(),
+});
+
+export const Frame = z.strictObject({
+  t_s: Duration,
+  position_mm: Vec3mm,
+  ...Orientation,
+});
+
+export const Keyframes = z.strictObject({
+  object: Id,
+  frames: z.array(Frame).min(1).max(LIMITS.maxKeyframes),
+});
+
+export const Stir = z.strictObject({
+  in: Id,
+  turns_per_s: between(0, 10, 'turns/s'),
+  direction: z.enum(['cw', 'ccw'], { error: 'expected "cw" or "ccw" (as seen from above)' }),
+  radius_mm: between(0, 500, 'mm'),
+  for_s: Duration,
+  /** how far the rod's tip goes below the container's rim, mm (default: to 10 mm above the inside bottom) */
+  depth_mm: between(0, 2000, 'mm').optional(),
+  /** which rod (default: the first rod, "rod" unless `rods` says otherwise) */
+  rod: Id.optional(),
+});
+
+export const Drip = z.strictObject({
+  from: Id,
+  into: Id,
+  drops: count(1, LIMITS.maxDrops),
+  /** seconds between drops (default 0.5) */
+  interval_s: between(0.05, 60, 'seconds').optional(),
+});
+
+export const Faucet = z.strictObject({
+  on: z.boolean({ error: 'expected true or false' }),
+  /** flow while on, mL/s (default 10) */
+  flow_mL_s: between(0, 200, 'mL/s').optional(),
+});
+
+/** The action kinds, each a key of an action object; exactly one per action. */
+export const ACTION_KINDS = ['pour', 'move', 'tilt', 'wait', 'shake', 'keyframes', 'stir', 'drip', 'faucet'] as const;
+export type ActionKind = (typeof ACTION_KINDS)[number];
+
+export const Action = z.strictObject({
+  /** when the action starts, s (default: when the action before it in the file ends) */
+  at_s: Time.optional(),
+  pour: Pour.optional(),
+  move: Move.optional(),
+  tilt: Tilt_.optional(),
+  wait: Wait.optional(),
+  shake: Shake.optional(),
+  keyframes: Keyframes.optional(),
+  stir: Stir.optional(),
+  drip: Drip.optional(),
+  faucet: Faucet.optional(),
+});
+
+export const ExperimentFile = z.strictObject({
+  /** a link to docs/experiment.schema.json, for editors; ignored */
+  $schema: z.string().max(LIMITS.maxStringLength).optional(),
+  title: z.string().max(200, 'expected a title of at most 200 characters').optional(),
+  /** how long to simulate, s (default: 2 s after the last action ends) */
+  until_s: positive(LIMITS.maxTime_s, 'seconds').optional(),
+  containers: z.array(Container).min(1, 'expected at least one container').max(LIMITS.maxContainers, `expected at most ${LIMITS.maxContainers} containers`),
+  droppers: z.array(Dropper).max(LIMITS.maxDroppers, `expected at most ${LIMITS.maxDroppers} droppers`).optional(),
+  rods: z.array(Rod).max(LIMITS.maxRods, `expected at most ${LIMITS.maxRods} rods`).optional(),
+  actions: z.array(Action).max(LIMITS.maxActions, `expected at most ${LIMITS.maxActions} actions`).optional(),
+});
+
+export type ExperimentFileData = z.infer<typeof ExperimentFile>;
+export type ContainerData = z.infer<typeof Container>;
+export type ContentsData = z.infer<typeof Contents>;
+export type ShapeData = z.infer<typeof Shape>;
+export type ActionData = z.infer<typeof Action>;
+export type FrameData = z.infer<typeof Frame>;
+export type OrientationData = Pick<FrameData, 'tilt_deg' | 'azimuth_deg' | 'yaw_deg' | 'quaternion'>;
