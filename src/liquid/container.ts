@@ -27,6 +27,18 @@ export interface ContainerSpec {
 
 const _v = new Vec3();
 
+/**
+ * Phase speed of the fundamental sloshing mode, m/s: deep-water dispersion
+ * c = √(g/k · tanh(k·h)) with k = 1.84/R (the first zero of J₁′ in a circular tank).
+ * Shallow liquid carries slower waves. Clamped to a sensible range for tiny or empty glasses.
+ */
+export function waveSpeed(radius: number, depth: number, g = GRAVITY): number {
+  const R = Math.max(radius, 0.002);
+  const k = 1.84 / R;
+  const c = Math.sqrt((g / k) * Math.tanh(k * Math.max(depth, 0.0005)));
+  return Math.max(0.05, Math.min(1, c));
+}
+
 export class Container {
   readonly id: string;
   readonly shape: ContainerShape;
@@ -113,7 +125,9 @@ export class Container {
       this.planeOffset = planeForVolume(this.shape.profile, n.x, n.y, n.z, vol);
       this.level = this.shape.profile.levelFor(vol);
       this.cacheVolume = vol;
-      this.surface.setRadius(vol > 0 ? this.shape.profile.radiusAt(this.level) : 0);
+      const rs = vol > 0 ? this.shape.profile.radiusAt(this.level) : 0;
+      this.surface.setRadius(rs);
+      this.surface.speed = waveSpeed(rs, this.level);
       this.surface.limit = Math.max(0.0005, Math.min(0.02, 0.45 * Math.min(this.level, this.shape.profile.height - this.level + 0.01)));
     }
     this.boundRadius = Math.hypot(this.shape.profile.maxRadius + this.shape.wall, this.shape.profile.height * 0.5 + this.shape.wall) + 0.002;

@@ -222,7 +222,12 @@ export class LiquidWorld {
     if (excess > 1e-12 && c.volume > 0) {
       const s = c.planeOffset;
       const head = Math.max(0, s - c.lip.s);
-      const q = weirFlow(head, c.shape.weirWidth, this.gravity);
+      // Past 90° the mouth turns downward and the opening widens from the spout (or rim chord)
+      // to the whole circumference upside down.
+      const rimLength = 2 * Math.PI * c.shape.profile.radiusAt(c.shape.profile.height);
+      const beyond = Math.max(0, Math.min(1, -c.up.y));
+      const width = c.shape.weirWidth + (rimLength - c.shape.weirWidth) * beyond;
+      const q = weirFlow(head, width, this.gravity);
       const out = Math.min(excess, c.volume, q * dt);
       if (out > 0) {
         c.withdraw(out, c.pendingTracer);

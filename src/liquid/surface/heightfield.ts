@@ -10,8 +10,8 @@
 // oscillates about the new equilibrium. Units: metres, seconds.
 
 export const CFL_SQ_TARGET = 0.3;
-/** e-folding time of wave energy's amplitude, s: a beaker set down settles in a few seconds */
-export const WAVE_DAMPING_TIME = 0.7;
+/** e-folding time of the damping of the surface velocity, s (amplitudes decay about twice as slowly): a beaker set down settles in a few seconds */
+export const WAVE_DAMPING_TIME = 0.35;
 /** the largest equilibrium slope an acceleration may impose (|a_h|/g is clamped to this) */
 const MAX_EQ_SLOPE = 0.8;
 
@@ -215,15 +215,20 @@ export class Heightfield {
     }
   }
 
-  /** heights = w + z_eq + extra over active cells (0 on walls). */
+  /** heights = w + z_eq + extra over active cells (0 on walls), with the mean held at zero. */
   compose(): void {
     const { nx, nz, xs, zs, mask, w, heights, extra } = this;
+    let sum = 0;
     for (let iz = 0; iz < nz; iz++) {
       for (let ix = 0; ix < nx; ix++) {
         const i = ix + nx * iz;
-        heights[i] = mask[i] ? w[i] + this.eqX * xs[ix] + this.eqZ * zs[iz] + extra[i] : 0;
+        const v = mask[i] ? w[i] + this.eqX * xs[ix] + this.eqZ * zs[iz] + extra[i] : 0;
+        heights[i] = v;
+        sum += v;
       }
     }
+    const mean = sum / (this.activeCount || 1);
+    for (let i = 0; i < heights.length; i++) if (mask[i]) heights[i] -= mean;
   }
 
   /** A discrete wave energy: kinetic (z − z⁻)² plus potential gradient terms, m². */

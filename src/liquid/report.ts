@@ -1,0 +1,77 @@
+// The world's state as the report object of the CLI and of the browser test hook, in the
+// units at the edge: mL, mm, degrees, sRGB hex. Fields are added by later layers (colour
+// lattice, vortex, chemistry), never renamed.
+
+import { linearToHex } from './math/srgb';
+import type { LiquidWorld } from './world';
+
+export interface ContainerReport {
+  volume_mL: number;
+  level_mm: number;
+  capacity_mL: number;
+  tilt_deg: number;
+  surface_rms_mm: number;
+  color: string;
+  [extra: string]: unknown;
+}
+
+export interface WorldReport {
+  time_s: number;
+  steps: number;
+  containers: Record<string, ContainerReport>;
+  totals: {
+    initial_mL: number;
+    sourced_mL: number;
+    in_containers_mL: number;
+    in_flight_mL: number;
+    spilled_mL: number;
+    drained_mL: number;
+    drift_mL: number;
+  };
+  diagnostics: {
+    nan_count: number;
+    max_substeps: number;
+    step_ms_median: number;
+    step_ms_p99: number;
+    particles: number;
+  };
+}
+
+const ML = 1e6;
+
+export function worldReport(world: LiquidWorld): WorldReport {
+  const containers: Record<string, ContainerReport> = {};
+  for (const c of world.containers) {
+    const inv = c.volume > 0 ? 1 / c.volume : 0;
+    containers[c.id] = {
+      volume_mL: c.volume * ML,
+      level_mm: c.level * 1e3,
+      capacity_mL: c.capacity * ML,
+      tilt_deg: (c.tilt() * 180) / Math.PI,
+      surface_rms_mm: c.surface.rms() * 1e3,
+      color: linearToHex(c.tracer[0] * inv, c.tracer[1] * inv, c.tracer[2] * inv),
+    };
+  }
+  const t = world.totals();
+  return {
+    time_s: world.time,
+    steps: world.steps,
+    containers,
+    totals: {
+      initial_mL: t.initial * ML,
+      sourced_mL: t.sourced * ML,
+      in_containers_mL: t.inContainers * ML,
+      in_flight_mL: t.inFlight * ML,
+      spilled_mL: t.spilled * ML,
+      drained_mL: t.drained * ML,
+      drift_mL: t.drift * ML,
+    },
+    diagnostics: {
+      nan_count: world.nanCount(),
+      max_substeps: world.maxSubsteps,
+      step_ms_median: world.timer.quantile(0.5),
+      step_ms_p99: world.timer.quantile(0.99),
+      particles: world.particles.count,
+    },
+  };
+}
