@@ -1,0 +1,49 @@
+// Rolling frame timings: sim+JS ms per frame (input, world.advance, view sync), and the
+// frame interval. Fixed-size rings, no allocation per frame.
+
+export class Ring {
+  private readonly buf: Float64Array;
+  private n = 0;
+  private i = 0;
+  constructor(size: number) {
+    this.buf = new Float64Array(size);
+  }
+  push(v: number): void {
+    this.buf[this.i] = v;
+    this.i = (this.i + 1) % this.buf.length;
+    this.n = Math.min(this.n + 1, this.buf.length);
+  }
+  values(): number[] {
+    return Array.from(this.buf.subarray(0, this.n));
+  }
+  clear(): void {
+    this.n = 0;
+    this.i = 0;
+  }
+}
+
+export function quantile(values: number[], q: number): number {
+  if (!values.length) return 0;
+  const s = [...values].sort((a, b) => a - b);
+  return s[Math.min(s.length - 1, Math.floor(q * s.length))];
+}
+
+export class FrameStats {
+  readonly js = new Ring(600);
+  readonly frame = new Ring(600);
+  frames = 0;
+  firstFrameAt = 0;
+
+  summary(): { frames: number; js_ms_median: number; js_ms_p95: number; frame_ms_median: number; frame_ms_p95: number; first_frame_ms: number } {
+    const js = this.js.values();
+    const fr = this.frame.values();
+    return {
+      frames: this.frames,
+      js_ms_median: quantile(js, 0.5),
+      js_ms_p95: quantile(js, 0.95),
+      frame_ms_median: quantile(fr, 0.5),
+      frame_ms_p95: quantile(fr, 0.95),
+      first_frame_ms: this.firstFrameAt,
+    };
+  }
+}

@@ -1,0 +1,29 @@
+// Builds the LiquidWorld for the bench in layout.ts: one container per glassware spec, the
+// sink (a drain) and its faucet (a source). The world is the model; the app only sets poses.
+
+import { PRESETS } from '../liquid/geometry/shape';
+import { Quat } from '../liquid/math/quat';
+import { Vec3 } from '../liquid/math/vec3';
+import { LiquidWorld } from '../liquid/world';
+import { CONTAINERS, type ContainerSpec, SINK } from './layout';
+
+export const PARTICLE_CAPACITY = 12000;
+
+export function createLabWorld(): LiquidWorld {
+  const world = new LiquidWorld({ particleCapacity: PARTICLE_CAPACITY, tracers: 3 });
+  for (const spec of CONTAINERS) addSpec(world, spec);
+  world.addSink({ id: 'sink', min: new Vec3(...SINK.min), max: new Vec3(...SINK.max) });
+  world.addFaucet({ id: 'faucet', position: new Vec3(...SINK.faucet), flow: SINK.flow_m3s, tracer: [0.78, 0.88, 0.97], on: false });
+  return world;
+}
+
+function addSpec(world: LiquidWorld, spec: ContainerSpec): void {
+  world.addContainer({
+    id: spec.id,
+    shape: PRESETS[spec.preset](),
+    position: new Vec3(...spec.position),
+    orientation: new Quat(),
+    volume_m3: spec.volume_mL * 1e-6,
+    tracer: spec.colour,
+  });
+}

@@ -1,0 +1,34 @@
+// Entry point: parse and validate the URL, install the emulated headset when asked
+// (?xr=emulate, before the VR button is made), build the lab, start the loop, and install the
+// read-only test hook. No inline scripts, no eval: runs under a strict CSP.
+
+import './style.css';
+import { vrButton } from '../input/vrButton';
+import { Lab } from './Lab';
+import { parseParams } from './params';
+import { installHook } from './testHook';
+
+async function boot(): Promise<void> {
+  const params = parseParams(location.search);
+  let xrDevice: unknown = null;
+  if (params.xrEmulate) {
+    const { XRDevice, metaQuest3 } = await import('iwer');
+    const device = new XRDevice(metaQuest3);
+    device.installRuntime({ forceInstall: true });
+    xrDevice = device;
+  }
+  const root = document.getElementById('app')!;
+  const lab = new Lab(root);
+  lab.hud.toolbar.appendChild(vrButton(lab.view.renderer, () => undefined));
+  if (params.perf) lab.hud.toggleFrameTime();
+  installHook(lab, lab.firstFrameDone, xrDevice);
+  lab.start();
+}
+
+boot().catch((err) => {
+  console.error('Meniscus failed to start', err);
+  const msg = document.createElement('p');
+  msg.className = 'fatal';
+  msg.textContent = `The lab could not start: ${err instanceof Error ? err.message : String(err)}`;
+  document.body.appendChild(msg);
+});

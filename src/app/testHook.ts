@@ -1,0 +1,48 @@
+// window.meniscus: a read-only hook for tests and tools. Every getter returns a copy (plain
+// JSON); nothing here can write into the model. The emulated XR device is exposed only with
+// ?xr=emulate, so tests can drive its controllers.
+
+import type { Lab } from './Lab';
+
+export interface MeniscusHook {
+  readonly ready: Promise<void>;
+  report(): ReturnType<Lab['report']>;
+  stats(): ReturnType<Lab['stats']['summary']>;
+  renderer(): string;
+  /** the client-pixel point `dy` m up the object's axis (grab point helpers for tests) */
+  clientPoint(id: string, dy?: number): { x: number; y: number } | null;
+  worldPoint(id: string, dy?: number): { x: number; y: number; z: number } | null;
+  held(): string | null;
+  particles(): number;
+  xrPresenting(): boolean;
+  readonly xrDevice?: unknown;
+}
+
+declare global {
+  interface Window {
+    meniscus?: MeniscusHook;
+  }
+}
+
+export function installHook(lab: Lab | null, ready: Promise<void>, xrDevice: unknown): void {
+  const hook: MeniscusHook = {
+    ready,
+    report: () => lab!.report(),
+    stats: () => lab!.stats.summary(),
+    renderer: () => rendererName(lab),
+    clientPoint: (id, dy = 0) => lab!.clientPoint(String(id), Number(dy) || 0),
+    worldPoint: (id, dy = 0) => lab!.worldPoint(String(id), Number(dy) || 0),
+    held: () => lab!.desktop.held?.id ?? lab!.xr.hands.find((h) => h.held)?.held?.id ?? null,
+    particles: () => lab!.world.particles.count,
+    xrPresenting: () => lab!.view.renderer.xr.isPresenting,
+    xrDevice: xrDevice ?? undefined,
+  };
+  Object.defineProperty(window, 'meniscus', { value: Object.freeze(hook), writable: false, configurable: false });
+}
+
+function rendererName(lab: Lab | null): string {
+  const gl = lab?.view.renderer.getContext();
+  if (!gl) return 'none';
+  const ext = gl.getExtension('WEBGL_debug_renderer_info');
+  return String(ext ? gl.getParameter(ext.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER));
+}

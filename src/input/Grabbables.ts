@@ -1,0 +1,92 @@
+// The objects a hand or a pointer can pick up, with their poses in model coordinates (SI m,
+// bench top y = 0). Every pose change goes through setPose(): containers forward it to the
+// model (world.setPose); props (rod, droppers, wash bottle) keep it here for the view.
+
+import type { Quat } from '../liquid/math/quat';
+import { Vec3 } from '../liquid/math/vec3';
+
+export type GrabKind = 'container' | 'rod' | 'dropper' | 'wash';
+
+export interface Grabbable {
+  readonly id: string;
+  readonly name: string;
+  readonly kind: GrabKind;
+  readonly position: Vec3;
+  readonly orientation: Quat;
+  /** where reset() puts it back */
+  readonly restPosition: Vec3;
+  readonly restOrientation: Quat;
+  /** the grab point above the pose origin, along the object's axis, m */
+  readonly grabHeight: number;
+  /** linear RGB of what it dispenses (droppers, wash bottle) */
+  readonly colour?: readonly [number, number, number];
+  held: boolean;
+  /** a dropper or wash bottle left hanging over a container, instead of set on the bench */
+  hovering: boolean;
+}
+
+export interface PoseSink {
+  hasContainer(id: string): boolean;
+  setPose(id: string, position: Readonly<Vec3>, orientation: Readonly<Quat>): void;
+}
+
+export class Grabbables {
+  private readonly items = new Map<string, Grabbable>();
+
+  constructor(private readonly sink: PoseSink) {}
+
+  add(g: Omit<Grabbable, 'restPosition' | 'restOrientation' | 'held' | 'hovering'>): Grabbable {
+    const item: Grabbable = { ...g, restPosition: g.position.clone(), restOrientation: g.orientation.clone(), held: false, hovering: false };
+    this.items.set(item.id, item);
+    return item;
+  }
+
+  get(id: string): Grabbable | undefined {
+    return this.items.get(id);
+  }
+
+  all(): IterableIterator<Grabbable> {
+    return this.items.values();
+  }
+
+  setPose(id: string, position: Readonly<Vec3>, orientation: Readonly<Quat>): void {
+    const g = this.items.get(id);
+    if (!g || !position.isFinite()) return;
+    g.position.copy(position);
+    g.orientation.copy(orientation).normalize();
+    if (g.kind === 'container' && this.sink.hasContainer(id)) this.sink.setPose(id, g.position, g.orientation);
+  }
+
+  /** Puts everything back where it started (the liquid stays where it is). */
+  reset(): void {
+    for (const g of this.items.values()) {
+      g.held = false;
+      g.hovering = false;
+      this.setPose(g.id, g.restPosition, g.restOrientation);
+    }
+  }
+
+  /** The nearest object whose grab point lies within `reach` of p (model coordinates). */
+  nearest(p: Readonly<Vec3>, reach: number, out: Vec3 = new Vec3()): Grabbable | null {
+    let best: Grabbable | null = null;
+    let bestD = reach;
+    for (const g of this.items.values()) {
+      if (g.held) continue;
+      grabPoint(g, out);
+      const d = Math.hypot(out.x - p.x, out.y - p.y, out.z - p.z);
+      if (d < bestD) {
+        bestD = d;
+        best = g;
+      }
+    }
+    return best;
+  }
+}
+
+const _a = new Vec3();
+
+/** The grab point of an object in model coordinates. */
+export function grabPoint(g: Grabbable, out: Vec3): Vec3 {
+  g.orientation.rotate(_a.set(0, g.grabHeight, 0), out);
+  return out.add(g.position);
+}

@@ -1,0 +1,67 @@
+// One container on screen: the glass, the liquid body (the cavity lathe clipped by the free-
+// surface plane in its fragment shader) and the surface grid, in one group that follows the
+// container's pose. sync() reads the model; it allocates nothing.
+
+import { type BufferGeometry, Color, Group, Mesh, type ShaderMaterial, Vector3 } from 'three';
+import { cavityGeometry, glassGeometry } from './glassGeometry';
+import { glassMaterial, liquidBodyMaterial } from './materials';
+import type { ContainerView } from './modelTypes';
+import { SurfaceMesh } from './SurfaceMesh';
+
+/** Less than this is drawn as an empty glass, m³ (0.05 mL). */
+const EMPTY = 5e-8;
+
+const _rgb: number[] = new Array(16).fill(0);
+const _up = new Vector3();
+
+export class ContainerMesh {
+  readonly group = new Group();
+  readonly glass: Mesh<BufferGeometry, ShaderMaterial>;
+  private readonly body: Mesh<BufferGeometry, ShaderMaterial>;
+  private readonly surface: SurfaceMesh;
+  private readonly colour = new Color();
+
+  constructor(readonly container: ContainerView) {
+    const shape = container.shape;
+    this.glass = new Mesh(glassGeometry(shape), glassMaterial());
+    this.glass.renderOrder = 3;
+    this.body = new Mesh(cavityGeometry(shape), liquidBodyMaterial(shape.wall));
+    this.body.renderOrder = 1;
+    this.surface = new SurfaceMesh(shape, container.surface);
+    this.group.add(this.body, this.surface.mesh, this.glass);
+    this.group.name = container.id;
+    this.glass.userData.pickId = container.id;
+    this.sync();
+  }
+
+  sync(): void {
+    const c = this.container;
+    this.group.position.set(c.position.x, c.position.y, c.position.z);
+    this.group.quaternion.set(c.orientation.x, c.orientation.y, c.orientation.z, c.orientation.w);
+    const has = c.volume > EMPTY;
+    this.body.visible = has;
+    this.surface.mesh.visible = has;
+    if (!has) return;
+    c.concentration(_rgb);
+    this.colour.setRGB(_rgb[0], _rgb[1], _rgb[2]);
+    _up.set(c.up.x, c.up.y, c.up.z);
+    const u = this.body.material.uniforms;
+    (u.uColour.value as Color).copy(this.colour);
+    (u.uUp.value as Vector3).copy(_up);
+    u.uPlane.value = c.planeOffset;
+    this.surface.setColour(this.colour);
+    this.surface.sync(c.surface, _up, c.planeOffset);
+  }
+
+  setHighlight(on: boolean): void {
+    this.glass.material.uniforms.uHighlight.value = on ? 1 : 0;
+  }
+
+  dispose(): void {
+    this.glass.geometry.dispose();
+    this.glass.material.dispose();
+    this.body.geometry.dispose();
+    this.body.material.dispose();
+    this.surface.dispose();
+  }
+}

@@ -1,0 +1,143 @@
+// The scene: renderer, camera, lights, and the lab group (model coordinates, offset so that
+// the bench top stands at bench height). Holds a ContainerMesh per container and an Object3D
+// per prop; sync() copies the model's state in, render() draws. No model writes here.
+
+import {
+  AmbientLight,
+  Color,
+  DirectionalLight,
+  Group,
+  HemisphereLight,
+  Mesh,
+  MeshLambertMaterial,
+  type Object3D,
+  PerspectiveCamera,
+  PlaneGeometry,
+  Raycaster,
+  Scene,
+  Vector2,
+  Vector3,
+  WebGLRenderer,
+} from 'three';
+import { ContainerMesh } from './ContainerMesh';
+import type { ContainerView, ParticlesView } from './modelTypes';
+import { ParticleCloud } from './ParticleCloud';
+
+export interface LabViewOptions {
+  canvasParent: HTMLElement;
+  labOffset: { x: number; y: number; z: number };
+  particleCapacity: number;
+}
+
+const _v = new Vector3();
+const _size = new Vector2();
+
+export class LabView {
+  readonly renderer: WebGLRenderer;
+  readonly scene = new Scene();
+  readonly camera = new PerspectiveCamera(55, 1, 0.02, 30);
+  /** model coordinates live in here */
+  readonly lab = new Group();
+  readonly containers = new Map<string, ContainerMesh>();
+  readonly props = new Map<string, Object3D>();
+  readonly particles: ParticleCloud;
+  private readonly raycaster = new Raycaster();
+  private readonly pickables: Object3D[] = [];
+  private highlighted: string | null = null;
+
+  constructor(opts: LabViewOptions) {
+    this.renderer = new WebGLRenderer({ antialias: false, powerPreference: 'high-performance' });
+    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
+    this.renderer.xr.enabled = true;
+    this.renderer.xr.setReferenceSpaceType('local-floor');
+    opts.canvasParent.appendChild(this.renderer.domElement);
+    this.scene.background = new Color(0x8fa3b0);
+    this.scene.add(new HemisphereLight(0xeef4ff, 0x554433, 1.6), new AmbientLight(0xffffff, 0.4));
+    const sun = new DirectionalLight(0xffffff, 1.6);
+    sun.position.set(0.6, 2.5, 1.2);
+    this.scene.add(sun);
+    const floor = new Mesh(new PlaneGeometry(8, 8), new MeshLambertMaterial({ color: 0x5d646a }));
+    floor.rotation.x = -Math.PI / 2;
+    this.scene.add(floor);
+    this.lab.position.set(opts.labOffset.x, opts.labOffset.y, opts.labOffset.z);
+    this.scene.add(this.lab);
+    this.particles = new ParticleCloud(opts.particleCapacity);
+    this.lab.add(this.particles.points);
+    this.scene.add(this.camera);
+    this.resize();
+    window.addEventListener('resize', () => this.resize());
+  }
+
+  addContainer(c: ContainerView): ContainerMesh {
+    const m = new ContainerMesh(c);
+    this.containers.set(c.id, m);
+    this.lab.add(m.group);
+    this.pickables.push(m.glass);
+    return m;
+  }
+
+  /** A prop whose meshes carry userData.pickId = id can be picked. */
+  addProp(id: string, obj: Object3D, pickable: boolean): void {
+    this.props.set(id, obj);
+    this.lab.add(obj);
+    if (pickable) obj.traverse((o) => o.userData.pickId && this.pickables.push(o));
+  }
+
+  addStatic(obj: Object3D): void {
+    this.lab.add(obj);
+  }
+
+  /** The id of the nearest pickable under normalised device coordinates, or null. */
+  pick(ndcX: number, ndcY: number): string | null {
+    this.raycaster.setFromCamera(_size.set(ndcX, ndcY), this.camera);
+    const hits = this.raycaster.intersectObjects(this.pickables, false);
+    for (const h of hits) {
+      const id = h.object.userData.pickId as string | undefined;
+      if (id && h.object.visible) return id;
+    }
+    return null;
+  }
+
+  /** The ray under the pointer, in model coordinates. */
+  rayModel(ndcX: number, ndcY: number, origin: Vector3, dir: Vector3): void {
+    this.raycaster.setFromCamera(_size.set(ndcX, ndcY), this.camera);
+    origin.copy(this.raycaster.ray.origin).sub(this.lab.position);
+    dir.copy(this.raycaster.ray.direction);
+  }
+
+  get domElement(): HTMLCanvasElement {
+    return this.renderer.domElement;
+  }
+
+  setHighlight(id: string | null): void {
+    if (id === this.highlighted) return;
+    if (this.highlighted) this.containers.get(this.highlighted)?.setHighlight(false);
+    this.highlighted = id;
+    if (id) this.containers.get(id)?.setHighlight(true);
+  }
+
+  sync(particles: ParticlesView): void {
+    for (const m of this.containers.values()) m.sync();
+    this.renderer.getDrawingBufferSize(_size);
+    this.particles.sync(particles, particles.tracers, _size.y);
+  }
+
+  render(): void {
+    this.renderer.render(this.scene, this.camera);
+  }
+
+  /** Client-pixel position of a model-space point (for HUD anchors and the test hook). */
+  toClient(x: number, y: number, z: number): { x: number; y: number } {
+    _v.set(x, y, z).add(this.lab.position).project(this.camera);
+    const r = this.renderer.domElement.getBoundingClientRect();
+    return { x: r.left + ((_v.x + 1) / 2) * r.width, y: r.top + ((1 - _v.y) / 2) * r.height };
+  }
+
+  resize(): void {
+    const w = window.innerWidth;
+    const h = window.innerHeight;
+    this.camera.aspect = w / Math.max(1, h);
+    this.camera.updateProjectionMatrix();
+    if (!this.renderer.xr.isPresenting) this.renderer.setSize(w, h);
+  }
+}

@@ -1,0 +1,178 @@
+// The furniture and the non-container objects: bench, sink and faucet, test-tube rack, glass
+// rod, dropper bottles and wash bottle, with canvas-texture labels. Cheap Lambert materials.
+
+import {
+  BoxGeometry,
+  CanvasTexture,
+  CylinderGeometry,
+  Group,
+  Mesh,
+  MeshBasicMaterial,
+  MeshLambertMaterial,
+  PlaneGeometry,
+  SRGBColorSpace,
+  SphereGeometry,
+} from 'three';
+import { glassMaterial } from './materials';
+
+export interface BenchDims {
+  minX: number;
+  maxX: number;
+  minZ: number;
+  maxZ: number;
+  thickness: number;
+}
+
+export function bench(d: BenchDims, sinkMin: readonly number[], sinkMax: readonly number[], faucet: readonly number[]): Group {
+  const g = new Group();
+  const top = new MeshLambertMaterial({ color: 0x2f3b40 });
+  const body = new MeshLambertMaterial({ color: 0xd9d4c7 });
+  const w = d.maxX - d.minX;
+  const depth = d.maxZ - d.minZ;
+  const slab = new Mesh(new BoxGeometry(w, d.thickness, depth), top);
+  slab.position.set((d.minX + d.maxX) / 2, -d.thickness / 2, (d.minZ + d.maxZ) / 2);
+  const cabinet = new Mesh(new BoxGeometry(w - 0.04, 0.86 - d.thickness, depth - 0.06), body);
+  cabinet.position.set(slab.position.x, -d.thickness - (0.86 - d.thickness) / 2, slab.position.z - 0.01);
+  g.add(slab, cabinet);
+  // sink: a steel basin flush with the bench top
+  const steel = new MeshLambertMaterial({ color: 0x9aa3a8 });
+  const sx = sinkMax[0] - sinkMin[0];
+  const sz = sinkMax[2] - sinkMin[2];
+  const frame = d.thickness;
+  const rim = (x: number, z: number, w2: number, d2: number) => {
+    const m = new Mesh(new BoxGeometry(w2, frame, d2), top);
+    m.position.set(x, -frame / 2, z);
+    g.add(m);
+  };
+  const cx = (sinkMin[0] + sinkMax[0]) / 2;
+  const cz = (sinkMin[2] + sinkMax[2]) / 2;
+  rim(cx, d.minZ + (sinkMin[2] - d.minZ) / 2, sx + 0.06, sinkMin[2] - d.minZ);
+  rim(cx, sinkMax[2] + (d.maxZ - sinkMax[2]) / 2, sx + 0.06, d.maxZ - sinkMax[2]);
+  rim(sinkMax[0] + 0.015, cz, 0.03, sz);
+  const basin = new Mesh(new BoxGeometry(sx, 0.005, sz), steel);
+  basin.position.set(cx, sinkMin[1], cz);
+  g.add(basin);
+  for (const [x, z, w2, d2] of [
+    [sinkMin[0], cz, 0.004, sz],
+    [sinkMax[0], cz, 0.004, sz],
+    [cx, sinkMin[2], sx, 0.004],
+    [cx, sinkMax[2], sx, 0.004],
+  ]) {
+    const wall = new Mesh(new BoxGeometry(w2, -sinkMin[1], d2), steel);
+    wall.position.set(x, sinkMin[1] / 2, z);
+    g.add(wall);
+  }
+  const sinkCab = new Mesh(new BoxGeometry(sx + 0.06, 0.86 + sinkMin[1], depth - 0.06), body);
+  sinkCab.position.set(cx, sinkMin[1] - (0.86 + sinkMin[1]) / 2, slab.position.z - 0.01);
+  g.add(sinkCab);
+  // faucet: a post at the back and a gooseneck ending above `faucet`
+  const chrome = new MeshLambertMaterial({ color: 0xc8cdd2, emissive: 0x202428 });
+  const postH = faucet[1] + 0.03;
+  const post = new Mesh(new CylinderGeometry(0.012, 0.014, postH, 16), chrome);
+  post.position.set(faucet[0], postH / 2, d.minZ + 0.03);
+  const armLen = faucet[2] - (d.minZ + 0.03);
+  const arm = new Mesh(new CylinderGeometry(0.009, 0.009, armLen, 12), chrome);
+  arm.rotation.x = Math.PI / 2;
+  arm.position.set(faucet[0], postH, d.minZ + 0.03 + armLen / 2);
+  const nozzle = new Mesh(new CylinderGeometry(0.01, 0.008, 0.03, 12), chrome);
+  nozzle.position.set(faucet[0], faucet[1] + 0.015, faucet[2]);
+  nozzle.userData.pickId = 'faucet';
+  g.add(post, arm, nozzle);
+  return g;
+}
+
+export function testTubeRack(x: number, z: number, holes: number, pitch: number): Group {
+  const g = new Group();
+  const wood = new MeshLambertMaterial({ color: 0xa8743f });
+  const len = holes * pitch + 0.03;
+  const base = new Mesh(new BoxGeometry(len, 0.012, 0.05), wood);
+  base.position.set(x, 0.006, z);
+  const shelf = new Mesh(new BoxGeometry(len, 0.008, 0.05), wood);
+  shelf.position.set(x, 0.075, z);
+  g.add(base, shelf);
+  for (const sx of [-1, 1]) {
+    const end = new Mesh(new BoxGeometry(0.01, 0.08, 0.05), wood);
+    end.position.set(x + (sx * (len - 0.01)) / 2, 0.04, z);
+    g.add(end);
+  }
+  return g;
+}
+
+/** A glass rod, drawn along its local +y from the tip (origin) up. */
+export function glassRod(length: number, radius: number, id: string): Group {
+  const g = new Group();
+  const m = new Mesh(new CylinderGeometry(radius, radius, length, 12, 1), glassMaterial());
+  m.position.y = length / 2;
+  m.renderOrder = 3;
+  m.userData.pickId = id;
+  const core = new Mesh(new CylinderGeometry(radius * 0.45, radius * 0.45, length, 8), new MeshLambertMaterial({ color: 0xdde8ee }));
+  core.position.y = length / 2;
+  core.userData.pickId = id;
+  g.add(core, m);
+  return g;
+}
+
+export function label(text: string, sub: string, w = 256, h = 128): CanvasTexture {
+  const canvas = document.createElement('canvas');
+  canvas.width = w;
+  canvas.height = h;
+  const ctx = canvas.getContext('2d')!;
+  ctx.fillStyle = '#f7f3e8';
+  ctx.fillRect(0, 0, w, h);
+  ctx.strokeStyle = '#333';
+  ctx.lineWidth = 4;
+  ctx.strokeRect(4, 4, w - 8, h - 8);
+  ctx.fillStyle = '#111';
+  ctx.font = 'bold 34px sans-serif';
+  ctx.textAlign = 'center';
+  ctx.fillText(text, w / 2, h * 0.45, w - 20);
+  ctx.font = '24px sans-serif';
+  ctx.fillText(sub, w / 2, h * 0.8, w - 20);
+  const t = new CanvasTexture(canvas);
+  t.colorSpace = SRGBColorSpace;
+  return t;
+}
+
+/** An amber dropper bottle with a rubber bulb; origin at the base centre. */
+export function dropperBottle(id: string, name: string, rgb: readonly number[]): Group {
+  const g = new Group();
+  const amber = new MeshLambertMaterial({ color: 0x6b3a12 });
+  const body = new Mesh(new CylinderGeometry(0.017, 0.017, 0.055, 20), amber);
+  body.position.y = 0.0275;
+  const neck = new Mesh(new CylinderGeometry(0.008, 0.012, 0.012, 16), amber);
+  neck.position.y = 0.061;
+  const cap = new Mesh(new CylinderGeometry(0.009, 0.009, 0.012, 16), new MeshLambertMaterial({ color: 0x222222 }));
+  cap.position.y = 0.073;
+  const bulb = new Mesh(new SphereGeometry(0.008, 12, 8), new MeshLambertMaterial({ color: 0x1a1a1a }));
+  bulb.scale.y = 1.6;
+  bulb.position.y = 0.088;
+  const hex = `#${[0, 1, 2].map((i) => Math.round(Math.min(1, rgb[i]) ** (1 / 2.2) * 255).toString(16).padStart(2, '0')).join('')}`;
+  const tag = new Mesh(new PlaneGeometry(0.03, 0.018), new MeshBasicMaterial({ map: label(name, 'dropper') }));
+  tag.position.set(0, 0.03, 0.0172);
+  const dot = new Mesh(new PlaneGeometry(0.006, 0.006), new MeshBasicMaterial({ color: hex }));
+  dot.position.set(0.011, 0.041, 0.0173);
+  for (const m of [body, neck, cap, bulb, tag, dot]) m.userData.pickId = id;
+  g.add(body, neck, cap, bulb, tag, dot);
+  return g;
+}
+
+/** A squeezable polyethylene wash bottle with a bent nozzle toward local +x. */
+export function washBottle(id: string): Group {
+  const g = new Group();
+  const pe = new MeshLambertMaterial({ color: 0xe8f0f4, transparent: true, opacity: 0.85 });
+  const body = new Mesh(new CylinderGeometry(0.03, 0.032, 0.14, 20), pe);
+  body.position.y = 0.07;
+  const cap = new Mesh(new CylinderGeometry(0.014, 0.016, 0.018, 16), new MeshLambertMaterial({ color: 0x2266cc }));
+  cap.position.y = 0.149;
+  const tube = new Mesh(new CylinderGeometry(0.0025, 0.0025, 0.07, 8), new MeshLambertMaterial({ color: 0xdddddd }));
+  tube.rotation.z = -Math.PI / 3;
+  tube.position.set(0.03, 0.175, 0);
+  const tag = new Mesh(new PlaneGeometry(0.045, 0.03), new MeshBasicMaterial({ map: label('WATER', 'wash bottle') }));
+  tag.position.set(0, 0.07, 0.0322);
+  for (const m of [body, cap, tube, tag]) m.userData.pickId = id;
+  g.add(body, cap, tube, tag);
+  return g;
+}
+
+/** The wash bottle nozzle tip in its local frame, m. */
+export const WASH_NOZZLE = { x: 0.06, y: 0.192, z: 0 } as const;

@@ -1,0 +1,37 @@
+// Shared helpers for the browser tests: open the lab, wait for it, read the hook.
+
+export async function openLab(context, url, query = '') {
+  const page = await context.newPage();
+  const errors = [];
+  page.on('console', (m) => {
+    if (m.type() === 'error') errors.push(m.text());
+  });
+  page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
+  await page.setViewportSize({ width: 1024, height: 640 });
+  await page.goto(url + query);
+  await page.waitForFunction(() => window.meniscus !== undefined, null, { timeout: 30_000 });
+  await page.evaluate(() => window.meniscus.ready);
+  return { page, errors };
+}
+
+export const report = (page) => page.evaluate(() => window.meniscus.report());
+
+export function assert(cond, msg) {
+  if (!cond) throw new Error(msg);
+}
+
+/** Waits until `pred(report)` holds or `ms` passes; returns the last report. */
+export async function waitReport(page, pred, ms) {
+  const t0 = Date.now();
+  let r = await report(page);
+  while (!pred(r) && Date.now() - t0 < ms) {
+    await page.waitForTimeout(250);
+    r = await report(page);
+  }
+  return r;
+}
+
+export function conserved(r, tol = 0.05) {
+  const t = r.totals;
+  return Math.abs(t.drift_mL) < tol;
+}

@@ -1,0 +1,22 @@
+import { defineConfig } from 'vite';
+
+// Relative base so dist/ works from any path (and from file-based packaging later).
+// three.js is split into its own chunk; the lab's own code stays small. The three chunk is
+// ~600 kB unminified-equivalent (≈150 kB gzipped), so the warning limit is raised on purpose.
+export default defineConfig({
+  base: './',
+  build: {
+    outDir: 'dist',
+    target: 'es2022',
+    chunkSizeWarningLimit: 800,
+    rollupOptions: {
+      output: {
+        manualChunks(id: string) {
+          if (id.includes('node_modules/three')) return 'three';
+          if (id.includes('node_modules/iwer') || id.includes('node_modules/gl-matrix') || id.includes('webxr-layers-polyfill')) return 'iwer';
+          return undefined;
+        },
+      },
+    },
+  },
+});
