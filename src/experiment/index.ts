@@ -5,8 +5,9 @@
 export { ARC_FRAMES, type CompiledExperiment, compileExperiment, lipLocal, lipRadius, lowestPoint, POUR_LIP_CLEARANCE, POUR_LIP_INSET, pourLipAzimuth, rimCentre, type TimedEvent } from './compile';
 export { ExperimentError, type ExperimentIssue, formatPath } from './errors';
 export { LIMITS } from './limits';
-export { DEFAULT_KNOWN_SOLUTIONS, parseExperiment, type ParseOptions } from './load';
+export { DEFAULT_KNOWN_SOLUTIONS, parseExperiment, parseExperimentValue, type ParseOptions } from './load';
 export type { ActionBody, ActionSpec, ContainerSpec, ContentsPart, ContentsSpec, DropperSpec, Experiment, FrameSpec, ObjectKind, Pose, RodSpec } from './model';
+export { experimentJsonSchema } from './jsonSchema';
 export { ACTION_KINDS, type ActionKind, ExperimentFile } from './schema';
 export * as timing from './timing';
 export { CircleSegment, EaseSegment, KeyframeSegment, PoseTrack, Segment, ShakeSegment, smoothstep } from './tracks';

@@ -37,9 +37,14 @@ const ROD_RADIUS = 0.003;
 export function parseExperiment(text: string, fileName: string, opts: ParseOptions = {}): Experiment {
   const parsed = parseJsonText(text);
   if ('issue' in parsed) throw new ExperimentError(fileName, [parsed.issue]);
-  const structural = checkStructure(parsed.value);
+  return parseExperimentValue(parsed.value, fileName, opts);
+}
+
+/** The same, for JSON that is already parsed (e.g. an experiment embedded in a lesson). */
+export function parseExperimentValue(value: unknown, fileName: string, opts: ParseOptions = {}): Experiment {
+  const structural = checkStructure(value);
   if (structural) throw new ExperimentError(fileName, [structural]);
-  const result = ExperimentFile.safeParse(parsed.value);
+  const result = ExperimentFile.safeParse(value);
   if (!result.success) throw new ExperimentError(fileName, zodIssues(result.error));
   return normalise(result.data, fileName, opts.knownSolutions ?? DEFAULT_KNOWN_SOLUTIONS);
 }
