@@ -251,14 +251,14 @@ export class LiquidWorld {
     const cos = Math.cos(phi);
     const sin = Math.sin(phi);
     const speed = weirExitSpeed(c.head, this.gravity);
-    // Direction of the stream, horizontal: outward at the lip while nearly upright, turning
-    // to the way the mouth faces as the tilt passes 90°, and none when upside down.
+    // Direction of the stream: outward over the lip while nearly upright, turning to the
+    // way the mouth faces (downward past 90°) as the tilt grows. Magnitude at most 1.
     _l.set(cos, 0, sin);
     c.orientation.rotate(_l, _o);
     _l.set(0, 1, 0);
     c.orientation.rotate(_l, _t);
     const upright = Math.max(0, _t.y);
-    _o.set(_t.x + _o.x * upright, 0, _t.z + _o.z * upright);
+    _o.set(_t.x + _o.x * upright, Math.min(0, _t.y) + _o.y * upright, _t.z + _o.z * upright);
     const dl = _o.length();
     if (dl > 1) _o.scale(1 / dl);
     _l.set(-sin, 0, cos);
@@ -276,7 +276,7 @@ export class LiquidWorld {
       _p.y += Math.min(c.head, 0.01) * 0.5 * this.rng.next();
       const sp = speed * (0.85 + 0.3 * this.rng.next());
       const v = c.kin.velocity;
-      this.particles.spawn(_p.x, _p.y, _p.z, _o.x * sp + v.x + _t.x * this.rng.signed() * 0.02, v.y, _o.z * sp + v.z + _t.z * this.rng.signed() * 0.02, pv, conc);
+      this.particles.spawn(_p.x, _p.y, _p.z, _o.x * sp + v.x + _t.x * this.rng.signed() * 0.02, _o.y * sp + v.y, _o.z * sp + v.z + _t.z * this.rng.signed() * 0.02, pv, conc);
       c.pending -= pv;
       for (let k = 0; k < K; k++) c.pendingTracer[k] -= conc[k] * pv;
     }
@@ -335,7 +335,7 @@ export class LiquidWorld {
       }
       if (gone) continue;
       for (let ci = 0; ci < this.containers.length && !gone; ci++) {
-        gone = this.collide(this.containers[ci], i, y0);
+        gone = this.collide(this.containers[ci], i);
       }
       if (gone) continue;
       if (y <= 0 || y < -1 || Math.abs(x) > 20 || Math.abs(z) > 20 || y > 50) {
@@ -355,7 +355,7 @@ export class LiquidWorld {
   }
 
   /** Particle i against container c: absorbed into its liquid, or pushed off its glass. Returns true if absorbed. */
-  private collide(c: Container, i: number, yPrevWorld: number): boolean {
+  private collide(c: Container, i: number): boolean {
     const P = this.particles;
     const bc = c.boundCentre;
     const dx = P.px[i] - bc.x;
@@ -369,10 +369,9 @@ export class LiquidWorld {
     const H = prof.height;
     const wall = c.shape.wall;
     const rho = Math.hypot(_l.x, _l.z);
-    if (_l.y > H) return false;
-    const rIn = prof.radiusAt(Math.max(0, _l.y));
+    const rIn = prof.radiusAt(Math.max(0, Math.min(H, _l.y)));
     const n = c.up;
-    if (_l.y >= 0 && rho < rIn) {
+    if (_l.y >= 0 && _l.y <= H && rho < rIn) {
       // Inside the cavity: absorbed where it meets the liquid, the bottom or the inner wall.
       const below = n.x * _l.x + n.y * _l.y + n.z * _l.z <= c.planeOffset;
       if (below || _l.y < 0.001 || rho > rIn - 0.0005) {
@@ -381,17 +380,16 @@ export class LiquidWorld {
       }
       return false;
     }
-    if (_l.y < 0) {
-      // Below the inside bottom: a fast particle may have crossed the base within one step,
-      // coming from the cavity above; then it is absorbed. Otherwise it is not this glass's.
-      _w.set(P.px[i] - P.vx[i] * this.dt, yPrevWorld, P.pz[i] - P.vz[i] * this.dt);
-      c.toLocal(_w, _p);
-      if (_p.y >= 0 && Math.hypot(_p.x, _p.z) < prof.radiusAt(_p.y)) {
-        this.absorbInto(c, i, _p.x, _p.z);
-        return true;
-      }
-      if (_l.y < -wall) return false;
+    // A fast particle can cross the glass within one step. If it was inside the cavity a step
+    // ago and has not left over the top, it met the wall or the bottom: absorbed there.
+    _w.set(P.px[i] - P.vx[i] * this.dt, P.py[i] - P.vy[i] * this.dt, P.pz[i] - P.vz[i] * this.dt);
+    c.toLocal(_w, _p);
+    const rhoPrev = Math.hypot(_p.x, _p.z);
+    if (_p.y >= 0 && _p.y <= H && rhoPrev < prof.radiusAt(_p.y) && _l.y <= H) {
+      this.absorbInto(c, i, _p.x, _p.z);
+      return true;
     }
+    if (_l.y > H || _l.y < -wall) return false;
     if (rho < rIn + wall) {
       // In the glass: push out through the nearer face (outside, or over the rim into the cavity).
       const toOuter = rIn + wall - rho;

@@ -1,0 +1,84 @@
+// The `meniscus` command line: `meniscus run FILE [--json] [--dt S] [--until S]` simulates an
+// experiment file headless and prints its report. Exit codes: 0 success, 2 invalid file or
+// arguments (message on stderr), 1 anything else.
+
+import { readFileSync } from 'node:fs';
+import { parseArgs } from 'node:util';
+import { ExperimentError, parseExperiment } from '../experiment/index';
+import { ExperimentRun } from '../lab/experiment-run';
+import type { WorldReport } from '../liquid/report';
+
+const USAGE = `usage: meniscus run FILE [--json] [--dt S] [--until S]
+
+  run FILE     simulate the experiment file headless and print its report
+  --json       print one report object (JSON) to stdout
+  --dt S       the fixed time step in seconds (default 1/120, between 1e-4 and 0.05)
+  --until S    simulate until S seconds (default: the file's until_s)
+`;
+
+export class UsageError extends Error {}
+
+function positiveNumber(name: string, raw: string | undefined, min: number, max: number): number | undefined {
+  if (raw === undefined) return undefined;
+  const v = Number(raw);
+  if (!Number.isFinite(v) || v < min || v > max) throw new UsageError(`--${name}: expected a number between ${min} and ${max}, got ${JSON.stringify(raw)}`);
+  return v;
+}
+
+export function main(argv: string[], out: (s: string) => void, err: (s: string) => void): number {
+  let parsed: ReturnType<typeof parseArgs>;
+  try {
+    parsed = parseArgs({
+      args: argv,
+      allowPositionals: true,
+      options: { json: { type: 'boolean' }, dt: { type: 'string' }, until: { type: 'string' }, help: { type: 'boolean', short: 'h' } },
+    });
+  } catch (e) {
+    err(`meniscus: ${(e as Error).message}\n${USAGE}`);
+    return 2;
+  }
+  const { values, positionals } = parsed;
+  if (values.help) {
+    out(USAGE);
+    return 0;
+  }
+  const [cmd, file, ...rest] = positionals;
+  if (cmd !== 'run' || !file || rest.length > 0) {
+    err(USAGE);
+    return 2;
+  }
+  try {
+    const dt = positiveNumber('dt', values.dt as string | undefined, 1e-4, 0.05);
+    const until = positiveNumber('until', values.until as string | undefined, 0, 3600);
+    let text: string;
+    try {
+      text = readFileSync(file, 'utf8');
+    } catch (e) {
+      err(`meniscus: cannot read ${file}: ${(e as NodeJS.ErrnoException).code ?? (e as Error).message}\n`);
+      return 2;
+    }
+    const exp = parseExperiment(text, file);
+    const run = new ExperimentRun(exp, { dt });
+    run.runUntil(until ?? run.untilS);
+    const report = run.report();
+    out(values.json ? `${JSON.stringify(report, null, 2)}\n` : humanReport(exp.title, report));
+    return 0;
+  } catch (e) {
+    if (e instanceof ExperimentError || e instanceof UsageError) {
+      err(`${e.message}\n`);
+      return 2;
+    }
+    err(`meniscus: ${(e as Error).stack ?? String(e)}\n`);
+    return 1;
+  }
+}
+
+function humanReport(title: string, r: WorldReport): string {
+  const lines = [`${title} — ${r.time_s.toFixed(2)} s, ${r.steps} steps`];
+  for (const [id, c] of Object.entries(r.containers)) {
+    lines.push(`  ${id.padEnd(10)} ${c.volume_mL.toFixed(2).padStart(8)} mL  level ${c.level_mm.toFixed(1)} mm  tilt ${c.tilt_deg.toFixed(1)}°  ${c.color}`);
+  }
+  const t = r.totals;
+  lines.push(`  totals: ${t.in_containers_mL.toFixed(3)} mL in glass, ${t.in_flight_mL.toFixed(3)} in flight, ${t.spilled_mL.toFixed(3)} spilled, drift ${t.drift_mL.toExponential(2)} mL`);
+  return `${lines.join('\n')}\n`;
+}
