@@ -291,20 +291,22 @@ export class SurfaceLattice {
   }
 
   private diffuseField(src: Float64Array, dst: Float64Array, off: number, lx: number, lz: number, ly: number): void {
-    const { active, nbr, n2, layers } = this;
-    const last = layers - 1;
-    for (let a = 0; a < this.activeCount; a++) {
-      const i = active[a];
-      const e = nbr[4 * a];
-      const w = nbr[4 * a + 1];
-      const nn = nbr[4 * a + 2];
-      const ss = nbr[4 * a + 3];
-      for (let l = 0; l <= last; l++) {
-        const o = off + n2 * l;
-        const c = src[o + i];
-        const up = l > 0 ? src[o - n2 + i] : c;
-        const dn = l < last ? src[o + n2 + i] : c;
-        dst[o + i] = c + lx * (src[o + e] + src[o + w] - 2 * c) + lz * (src[o + nn] + src[o + ss] - 2 * c) + ly * (up + dn - 2 * c);
+    const { active, nbr, n2 } = this;
+    const count = this.activeCount;
+    const last = this.layers - 1;
+    for (let l = 0; l <= last; l++) {
+      const o = off + n2 * l;
+      // mirrored top and bottom: the missing neighbour is the cell itself
+      const up = l > 0 ? -n2 : 0;
+      const dn = l < last ? n2 : 0;
+      for (let a = 0, b = 0; a < count; a++, b += 4) {
+        const j = o + active[a];
+        const c = src[j];
+        dst[j] =
+          c +
+          lx * (src[o + nbr[b]] + src[o + nbr[b + 1]] - 2 * c) +
+          lz * (src[o + nbr[b + 2]] + src[o + nbr[b + 3]] - 2 * c) +
+          ly * (src[j + up] + src[j + dn] - 2 * c);
       }
     }
   }
@@ -550,6 +552,18 @@ export class SurfaceLattice {
     const z = Math.min(this.nz - 1, Math.max(0, Number.isFinite(iz) ? Math.round(iz) : 0));
     const i = x + this.nx * z;
     return this.mask[i] ? i : this.nearest[i];
+  }
+
+  /** Widens the range of colours this lattice has seen by another lattice's (for colour that
+   * arrives by exchange with it, e.g. the interior plane's couple()). */
+  sharePaletteWith(other: SurfaceLattice): void {
+    const K = Math.min(this.channels, other.channels);
+    for (let k = 0; k < K; k++) {
+      const lo = Math.min(this.lo[k], other.lo[k]);
+      const hi = Math.max(this.hi[k], other.hi[k]);
+      this.lo[k] = other.lo[k] = lo;
+      this.hi[k] = other.hi[k] = hi;
+    }
   }
 
   private widenPalette(c: ArrayLike<number>): void {

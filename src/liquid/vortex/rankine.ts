@@ -113,7 +113,12 @@ export function rankineAngularSpeed(r: number, Omega: number, a: number): number
 /** the tangential velocity at (x, z) relative to the axis into out = [vx, vz], m/s; Omega is the
  * core's angular velocity (ω/2), positive counter-clockwise seen from above */
 export function rankineVelocity(x: number, z: number, Omega: number, a: number, out: Float64Array | number[]): void {
-  const s = Number.isFinite(x) && Number.isFinite(z) ? rankineAngularSpeed(Math.sqrt(x * x + z * z), Omega, a) : 0;
+  if (!Number.isFinite(x) || !Number.isFinite(z)) {
+    out[0] = 0;
+    out[1] = 0;
+    return;
+  }
+  const s = rankineAngularSpeed(Math.sqrt(x * x + z * z), Omega, a);
   out[0] = s * z;
   out[1] = -s * x;
 }
