@@ -151,6 +151,13 @@ export function planeForVolume(profile: RadiusProfile, nx: number, ny: number, n
   return s;
 }
 
+// Arguments of lipPlaneValue, module scratch so the lip search allocates no closure.
+const _lipArgs = { shape: null as unknown as ContainerShape, r: 0, nx: 0, ny: 0, nz: 0 };
+function lipPlaneValue(phi: number): number {
+  const a = _lipArgs;
+  return a.nx * a.r * Math.cos(phi) + a.ny * lipHeight(a.shape, phi) + a.nz * a.r * Math.sin(phi);
+}
+
 export interface LipPoint {
   /** plane offset n·p of the lowest lip point */
   s: number;
@@ -161,7 +168,12 @@ export interface LipPoint {
 /** The lowest point of the lip for local up-vector n (lowest in the world: least n·p). */
 export function lowestLipPoint(shape: ContainerShape, nx: number, ny: number, nz: number, out: LipPoint): LipPoint {
   const r = shape.profile.radiusAt(shape.profile.height);
-  const f = (phi: number) => nx * r * Math.cos(phi) + ny * lipHeight(shape, phi) + nz * r * Math.sin(phi);
+  _lipArgs.shape = shape;
+  _lipArgs.r = r;
+  _lipArgs.nx = nx;
+  _lipArgs.ny = ny;
+  _lipArgs.nz = nz;
+  const f = lipPlaneValue;
   const samples = 96;
   let best = 0;
   let bestV = Infinity;

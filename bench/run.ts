@@ -1,0 +1,61 @@
+// `npm run bench [-- --json] [-- --only NAME]`: times every benchmark case per 90 Hz frame of
+// simulated time and reports median and p95 ms. Targets are reported, never asserted.
+// An allocation probe measures the heap across the step loop of a case (after GC).
+import { existsSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import type { BenchCase } from './case';
+import { liquidCases } from './liquid';
+
+async function optional(file: string, name: string): Promise<BenchCase[]> {
+  const path = fileURLToPath(new URL(file, import.meta.url));
+  if (!existsSync(path)) return [];
+  const mod = (await import(path)) as Record<string, BenchCase[]>;
+  return mod[name] ?? [];
+}
+
+interface Result {
+  case: string;
+  median_ms: number;
+  p95_ms: number;
+  frames: number;
+  heap_growth_kB?: number;
+}
+
+function quantile(sorted: number[], q: number): number {
+  return sorted[Math.min(sorted.length - 1, Math.floor(q * (sorted.length - 1) + 0.5))];
+}
+
+function run(c: BenchCase): Result {
+  const frame = c.setup();
+  const warm = Math.min(60, Math.ceil(c.frames / 5));
+  for (let i = 0; i < warm; i++) frame();
+  const times: number[] = new Array(c.frames);
+  const gc = (globalThis as { gc?: () => void }).gc;
+  gc?.();
+  const heap0 = process.memoryUsage().heapUsed;
+  for (let i = 0; i < c.frames; i++) {
+    const t0 = performance.now();
+    frame();
+    times[i] = performance.now() - t0;
+  }
+  gc?.();
+  const heap1 = process.memoryUsage().heapUsed;
+  times.sort((a, b) => a - b);
+  const r: Result = { case: c.name, median_ms: quantile(times, 0.5), p95_ms: quantile(times, 0.95), frames: c.frames };
+  if (gc) r.heap_growth_kB = Math.round((heap1 - heap0 - times.length * 8) / 1024);
+  return r;
+}
+
+const args = process.argv.slice(2);
+const json = args.includes('--json');
+const only = args.includes('--only') ? args[args.indexOf('--only') + 1] : null;
+const cases = [...liquidCases, ...(await optional('./colour.ts', 'colourCases')), ...(await optional('./lab.ts', 'labCases')), ...(await optional('./chem.ts', 'chemCases'))];
+const results: Result[] = [];
+for (const c of cases) {
+  if (only && c.name !== only) continue;
+  const r = run(c);
+  results.push(r);
+  if (!json) console.log(`${r.case.padEnd(18)} median ${r.median_ms.toFixed(3).padStart(8)} ms   p95 ${r.p95_ms.toFixed(3).padStart(8)} ms   (${r.frames} frames${r.heap_growth_kB !== undefined ? `, heap ${r.heap_growth_kB} kB` : ''})`);
+}
+if (json) console.log(JSON.stringify(results, null, 2));
+else console.log('targets (reported, not asserted): pour-200mL ≤ 0.3 ms; lab-default ≤ 1.0 ms; cost linear in cells and particles; idle nearly free; no heap growth in the step loop');
