@@ -1,0 +1,62 @@
+/**
+ * The colour of a solution as seen through `pathLength_m` of it under daylight:
+ * speciate → Beer–Lambert transmittance (absorbance.ts) → CIE XYZ under D65
+ * (colorimetry.ts) → linear sRGB, then blended with the turbidity of the suspended
+ * precipitate (turbidity.ts). Returns hex (gamma-encoded sRGB), linear RGB (0..1)
+ * and turbidity (0..1). Units: path in m, amounts in mol, volumes in L.
+ */
+import { transmittance } from './absorbance';
+import { N_LAMBDA } from './cmf';
+import { linearToHex, transmittanceToXYZ, xyzToLinearSrgb } from './colorimetry';
+import type { Solution } from './Solution';
+import { speciate } from './speciate';
+import type { Speciation } from './Speciation';
+import { blendTurbidity, turbidity } from './turbidity';
+
+export interface ColourResult {
+  /** '#rrggbb', gamma-encoded sRGB. */
+  readonly hex: string;
+  /** linear sRGB, each 0..1 (what a renderer wants). */
+  readonly linear: [number, number, number];
+  /** 0 (clear) … 1 (opaque) from suspended solids. */
+  readonly turbidity: number;
+}
+
+const T = new Float64Array(N_LAMBDA);
+const xyz = new Float64Array(3);
+const turb = new Float64Array(4);
+
+/** Linear RGB (out[0..2]) and turbidity (returned) of a speciation; allocates nothing. */
+export function speciationColourInto(
+  spec: Speciation,
+  pathLength_m: number,
+  out: Float64Array | number[],
+  suspended_mol?: ArrayLike<number>,
+): number {
+  transmittance(spec.species_M, pathLength_m, T);
+  transmittanceToXYZ(T, xyz);
+  xyzToLinearSrgb(xyz, out);
+  turbidity(suspended_mol ?? spec.solids_mol, spec.volume_L, pathLength_m, turb);
+  blendTurbidity(out, turb);
+  return turb[0];
+}
+
+/** Colour of a speciation; `suspended_mol` (e.g. Sediment.suspended_mol) defaults to all solids. */
+export function speciationColour(spec: Speciation, pathLength_m: number, suspended_mol?: ArrayLike<number>): ColourResult {
+  const linear: [number, number, number] = [0, 0, 0];
+  const t = speciationColourInto(spec, pathLength_m, linear, suspended_mol);
+  return { hex: linearToHex(linear[0], linear[1], linear[2]), linear, turbidity: t };
+}
+
+export interface SolutionColourOptions {
+  /** Reuse a speciation already computed for this solution. */
+  readonly speciation?: Speciation;
+  /** Suspended solid amounts (mol); defaults to every precipitated solid. */
+  readonly suspended_mol?: ArrayLike<number>;
+}
+
+/** The colour of `solution` seen through `pathLength_m` metres of it. */
+export function solutionColour(solution: Solution, pathLength_m: number, opts: SolutionColourOptions = {}): ColourResult {
+  const spec = opts.speciation ?? speciate(solution);
+  return speciationColour(spec, pathLength_m, opts.suspended_mol);
+}
