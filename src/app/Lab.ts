@@ -5,6 +5,7 @@
 
 import { Quat } from '../liquid/math/quat';
 import { Vec3 } from '../liquid/math/vec3';
+import { worldReport } from '../liquid/report';
 import type { LiquidWorld } from '../liquid/world';
 import { DesktopInput, type Opening } from '../input/DesktopInput';
 import { Grabbables } from '../input/Grabbables';
@@ -16,7 +17,6 @@ import { FrameStats } from './FrameStats';
 import { Hud } from './hud';
 import { createLabWorld, PARTICLE_CAPACITY } from './labWorld';
 import { BENCH, CONTAINERS, DROPPERS, LAB_OFFSET, ROD, SINK, WASH_BOTTLE } from './layout';
-import { labReport } from './report';
 
 /** One drop, m³ (0.05 mL) */
 const DROP = 5e-8;
@@ -185,7 +185,7 @@ export class Lab {
   }
 
   report() {
-    return labReport(this.world);
+    return worldReport(this.world);
   }
 
   /** Grab-point pose helpers for tests and HUD anchors: a model point to client pixels. */

@@ -2,6 +2,7 @@
 // JSON); nothing here can write into the model. The emulated XR device is exposed only with
 // ?xr=emulate, so tests can drive its controllers.
 
+import { Vector3 } from 'three';
 import type { Lab } from './Lab';
 
 export interface MeniscusHook {
@@ -12,6 +13,10 @@ export interface MeniscusHook {
   /** the client-pixel point `dy` m up the object's axis (grab point helpers for tests) */
   clientPoint(id: string, dy?: number): { x: number; y: number } | null;
   worldPoint(id: string, dy?: number): { x: number; y: number; z: number } | null;
+  /** client pixels of a model-space point (m, bench top y = 0) */
+  clientOf(x: number, y: number, z: number): { x: number; y: number };
+  /** the XR hands: handedness, grip position in the scene (m) and what each holds */
+  xrHands(): { handedness: string; position: { x: number; y: number; z: number }; held: string | null }[];
   held(): string | null;
   particles(): number;
   xrPresenting(): boolean;
@@ -32,6 +37,12 @@ export function installHook(lab: Lab | null, ready: Promise<void>, xrDevice: unk
     renderer: () => rendererName(lab),
     clientPoint: (id, dy = 0) => lab!.clientPoint(String(id), Number(dy) || 0),
     worldPoint: (id, dy = 0) => lab!.worldPoint(String(id), Number(dy) || 0),
+    clientOf: (x, y, z) => lab!.view.toClient(Number(x), Number(y), Number(z)),
+    xrHands: () =>
+      lab!.xr.hands.map((h) => {
+        const p = h.space.getWorldPosition(new Vector3());
+        return { handedness: h.handedness, position: { x: p.x, y: p.y, z: p.z }, held: h.held?.id ?? null };
+      }),
     held: () => lab!.desktop.held?.id ?? lab!.xr.hands.find((h) => h.held)?.held?.id ?? null,
     particles: () => lab!.world.particles.count,
     xrPresenting: () => lab!.view.renderer.xr.isPresenting,

@@ -28,8 +28,8 @@ void main() {
   float sky = smoothstep(-0.2, 0.9, r.y);
   float glint = pow(max(0.0, dot(r, normalize(vec3(0.3, 0.9, 0.3)))), 40.0);
   vec3 col = mix(vec3(0.55, 0.6, 0.62), vec3(0.95, 0.97, 1.0), sky) * uTint;
-  col = mix(col, vec3(1.0, 0.85, 0.3), uHighlight * 0.6);
-  float a = clamp(fres * 0.85 + glint + 0.05 + uHighlight * 0.25, 0.0, 0.95);
+  col = mix(col, vec3(1.0, 0.88, 0.45), uHighlight * fres);
+  float a = clamp(fres * (0.85 + uHighlight * 0.5) + glint + 0.05 + uHighlight * 0.06, 0.0, 0.95);
   gl_FragColor = vec4(col + glint, a);
 }`;
 

@@ -1,13 +1,29 @@
 import { join } from 'node:path';
+import { readPng } from './png.mjs';
 import { assert, openLab, report } from './harness.mjs';
 
-export async function loadsUnderCsp({ context, url, artifacts }) {
+export async function loadsUnderCspAndShowsLiquidColours({ context, url, artifacts }) {
   const { page } = await openLab(context, url);
   const r = await report(page);
   assert(r.containers['beaker-250'] && Math.abs(r.containers['beaker-250'].volume_mL - 150) < 0.5, 'beaker-250 holds 150 mL');
   const csp = await page.evaluate(async () => (await fetch('./')).headers.get('content-security-policy'));
   assert(csp && !csp.includes('unsafe-eval') && !csp.includes('unsafe-inline'), `strict CSP served: ${csp}`);
   await page.waitForTimeout(500);
-  await page.screenshot({ path: join(artifacts, 'lab.png') });
+  const file = join(artifacts, 'lab.png');
+  await page.screenshot({ path: file });
   console.log(`     renderer: ${await page.evaluate(() => window.meniscus.renderer())}`);
+  const png = readPng(file);
+  // the middle of each liquid column, a little below its surface (levels from the report)
+  const probe = async (id) => {
+    const lv = (await report(page)).containers[id].level_mm / 1000;
+    const p = await page.evaluate(([i, h]) => window.meniscus.clientPoint(i, h), [id, lv * 0.5 + 0.002]);
+    return png.mean(p.x, p.y, 3);
+  };
+  const blue = await probe('beaker-250');
+  const yellow = await probe('beaker-100');
+  const pink = await probe('flask');
+  console.log(`     pixels: 250 mL ${blue.map(Math.round)}, 100 mL ${yellow.map(Math.round)}, flask ${pink.map(Math.round)}`);
+  assert(blue[2] > blue[0] + 60 && blue[2] > blue[1] + 30, `the 250 mL beaker shows its blue liquid (${blue})`);
+  assert(yellow[0] > yellow[2] + 50 && yellow[1] > yellow[2] + 40, `the 100 mL beaker shows its yellow liquid (${yellow})`);
+  assert(pink[0] > pink[1] + 60 && pink[0] > pink[2] + 20, `the flask shows its pink liquid (${pink})`);
 }
