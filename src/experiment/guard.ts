@@ -18,7 +18,7 @@ export function parseJsonText(text: string): { value: unknown } | { issue: Exper
     if (e instanceof RangeError) return { issue: { path: '(root)', message: `nesting too deep (more than ${LIMITS.maxDepth} levels)` } };
     const m = /position (\d+)/.exec(msg);
     const pos = m ? Number(m[1]) : findSyntaxError(text);
-    const short = msg.replace(/, ".*" is not valid JSON$/s, '').replace(/ in JSON at position \d+.*$/s, '');
+    const short = msg.replace(/, (?:\.\.\.)?".*" is not valid JSON$/s, '').replace(/ in JSON at position \d+.*$/s, '');
     return { issue: { path: '(root)', message: `invalid JSON at ${lineCol(text, pos)}: ${short}` } };
   }
 }

@@ -8,28 +8,31 @@ import { z } from 'zod';
 import { PRESET_NAMES } from '../liquid/geometry/shape';
 import { LIMITS } from './limits';
 
+/** The message for a wrong type, or `required: …` when the field is missing. */
+const typeError = (msg: string) => (iss: { input?: unknown }) => (iss.input === undefined ? `required: ${msg}` : msg);
+
 const between = (min: number, max: number, what = 'number') => {
   const msg = `expected ${what} between ${min} and ${max}`;
-  return z.number({ error: msg }).min(min, msg).max(max, msg);
+  return z.number({ error: typeError(msg) }).min(min, msg).max(max, msg);
 };
 const positive = (max: number, what = 'number') => {
   const msg = `expected ${what} greater than 0 and at most ${max}`;
-  return z.number({ error: msg }).gt(0, msg).max(max, msg);
+  return z.number({ error: typeError(msg) }).gt(0, msg).max(max, msg);
 };
 const count = (min: number, max: number) => {
   const msg = `expected a whole number between ${min} and ${max}`;
-  return z.number({ error: msg }).int(msg).min(min, msg).max(max, msg);
+  return z.number({ error: typeError(msg) }).int(msg).min(min, msg).max(max, msg);
 };
 
 const idMsg = `expected an id: 1 to ${LIMITS.maxIdLength} letters, digits, '_', '-' or '.'`;
-export const Id = z.string({ error: idMsg }).regex(/^[A-Za-z0-9_.-]+$/, idMsg).max(LIMITS.maxIdLength, idMsg);
+export const Id = z.string({ error: typeError(idMsg) }).regex(/^[A-Za-z0-9_.-]+$/, idMsg).max(LIMITS.maxIdLength, idMsg);
 
 const colorMsg = 'expected an sRGB hex colour like "#3a7bd5"';
-export const Color = z.string({ error: colorMsg }).regex(/^#(?:[0-9a-fA-F]{3}|[0-9a-fA-F]{6})$/, colorMsg);
+export const Color = z.string({ error: typeError(colorMsg) }).regex(/^#(?:[0-9a-fA-F]{3}|[0-9a-fA-F]{6})$/, colorMsg);
 
 const C = LIMITS.maxCoord_mm;
 const coord = between(-C, C);
-export const Vec3mm = z.tuple([coord, coord, coord], { error: 'expected [x, y, z] in mm' });
+export const Vec3mm = z.tuple([coord, coord, coord], { error: typeError('expected [x, y, z] in mm') });
 const qc = between(-1, 1);
 export const Quaternion = z
   .tuple([qc, qc, qc, qc], { error: 'expected a quaternion [x, y, z, w]' })
@@ -77,9 +80,9 @@ export const Shape = z.discriminatedUnion('kind', [
 ]);
 
 const presetMsg = `expected one of the presets ${PRESET_NAMES.join(', ')}`;
-export const Preset = z.enum(PRESET_NAMES as [string, ...string[]], { error: presetMsg });
+export const Preset = z.enum(PRESET_NAMES as [string, ...string[]], { error: typeError(presetMsg) });
 
-const SolutionId = z.string({ error: 'expected a stockroom solution id' }).min(1).max(LIMITS.maxIdLength);
+const SolutionId = z.string({ error: typeError('expected a stockroom solution id') }).min(1).max(LIMITS.maxIdLength);
 
 export const MixPart = z.strictObject({
   solution: SolutionId,
@@ -97,7 +100,7 @@ export const Contents = z.strictObject({
   color: Color.optional(),
   solution: SolutionId.optional(),
   conc_M: Conc.optional(),
-  mix: z.array(MixPart).min(1).max(LIMITS.maxMixParts).optional(),
+  mix: z.array(MixPart).min(1, 'expected at least one part').max(LIMITS.maxMixParts, `expected at most ${LIMITS.maxMixParts} parts`).optional(),
   /** the colour that liquid flowing into this container is drawn with, when it has none */
   inflow_color: Color.optional(),
 });
@@ -177,13 +180,13 @@ export const Frame = z.strictObject({
 
 export const Keyframes = z.strictObject({
   object: Id,
-  frames: z.array(Frame).min(1).max(LIMITS.maxKeyframes),
+  frames: z.array(Frame, { error: typeError('expected an array of frames') }).min(1, 'expected at least one frame').max(LIMITS.maxKeyframes, `expected at most ${LIMITS.maxKeyframes} frames`),
 });
 
 export const Stir = z.strictObject({
   in: Id,
   turns_per_s: between(0, 10, 'turns/s'),
-  direction: z.enum(['cw', 'ccw'], { error: 'expected "cw" or "ccw" (as seen from above)' }),
+  direction: z.enum(['cw', 'ccw'], { error: typeError('expected "cw" or "ccw" (as seen from above)') }),
   radius_mm: between(0, 500, 'mm'),
   for_s: Duration,
   /** how far the rod's tip goes below the container's rim, mm (default: to 10 mm above the inside bottom) */
@@ -201,7 +204,7 @@ export const Drip = z.strictObject({
 });
 
 export const Faucet = z.strictObject({
-  on: z.boolean({ error: 'expected true or false' }),
+  on: z.boolean({ error: typeError('expected true or false') }),
   /** flow while on, mL/s (default 10) */
   flow_mL_s: between(0, 200, 'mL/s').optional(),
 });
@@ -230,7 +233,7 @@ export const ExperimentFile = z.strictObject({
   title: z.string().max(200, 'expected a title of at most 200 characters').optional(),
   /** how long to simulate, s (default: 2 s after the last action ends) */
   until_s: positive(LIMITS.maxTime_s, 'seconds').optional(),
-  containers: z.array(Container).min(1, 'expected at least one container').max(LIMITS.maxContainers, `expected at most ${LIMITS.maxContainers} containers`),
+  containers: z.array(Container, { error: typeError('expected an array of containers') }).min(1, 'expected at least one container').max(LIMITS.maxContainers, `expected at most ${LIMITS.maxContainers} containers`),
   droppers: z.array(Dropper).max(LIMITS.maxDroppers, `expected at most ${LIMITS.maxDroppers} droppers`).optional(),
   rods: z.array(Rod).max(LIMITS.maxRods, `expected at most ${LIMITS.maxRods} rods`).optional(),
   actions: z.array(Action).max(LIMITS.maxActions, `expected at most ${LIMITS.maxActions} actions`).optional(),
