@@ -218,7 +218,7 @@ describe('sources, sinks and remasking', () => {
     expect(out[0]).toBe(1);
   });
 
-  it('remask conserves ΣP and ΣQ as the disc shrinks, vanishes and grows back; new cells take the local colour', () => {
+  it('remask conserves ΣP and ΣQ (through later steps too) as the disc shrinks, vanishes and grows back; new cells take the local colour', () => {
     const n = 20;
     const d = 0.002;
     const l = new SurfaceLattice({ nx: n, nz: n, cell: d, layers: 2, channels: 3, mask: discMask(n, d, 0.018) });
@@ -227,6 +227,7 @@ describe('sources, sinks and remasking', () => {
     const before = sums(l);
     for (const R of [0.014, 0.008, 0, 0.006, 0.02]) {
       l.remask(discMask(n, d, R));
+      l.step(0.1, 1e-4); // closed cells must stay empty through the next steps
       const now = sums(l);
       for (let k = 0; k < 4; k++) expect(relErr(now[k], before[k])).toBeLessThan(1e-12);
     }

@@ -538,6 +538,9 @@ export class SurfaceLattice {
   }
 
   private rebuild(): void {
+    // the scratch time level must hold nothing in closed cells (the steps only write open ones)
+    this.pNext.fill(0);
+    this.qNext.fill(0);
     const t = buildNeighbourTables(this.mask, this.nx, this.nz, this.active, this.nbr, this.xFaces, this.zFaces);
     this.activeCount = t.active;
     this.xFaceCount = t.xFaces;
