@@ -15,11 +15,15 @@ import type { ActionBody, ActionSpec, ContainerSpec, ContentsSpec, DropperSpec, 
 import { ACTION_KINDS, type ContainerData, type ContentsData, ExperimentFile, type ExperimentFileData, type OrientationData, type ShapeData } from './schema';
 import { actionDuration, actionObjects, DRIP_INTERVAL_S, FAUCET_FLOW } from './timing';
 
-/** The stockroom ids accepted when the caller gives none (issue 5). */
+/**
+ * The stockroom ids accepted when the caller gives none (issue 5; `iodine` is in the chemistry
+ * stockroom too). The caller may pass the live list from src/chem instead; the tests check
+ * that every id here is in that stockroom.
+ */
 export const DEFAULT_KNOWN_SOLUTIONS: readonly string[] = [
   'HCl', 'NaOH', 'CH3COOH', 'NH3', 'NaCl', 'AgNO3', 'Pb(NO3)2', 'KI', 'CuSO4', 'FeCl3', 'KSCN',
   'Na2CO3', 'BaCl2', 'Na2SO4', 'KMnO4', 'water', 'phenolphthalein', 'BTB', 'methyl-orange',
-  'methyl-red', 'universal',
+  'methyl-red', 'universal', 'iodine',
 ];
 
 export interface ParseOptions {
