@@ -8,7 +8,9 @@
  * Values are rounded literature band positions and absorptivities:
  *  - indicators: Sabnis, Handbook of Acid-Base Indicators (2008); Green, The Sigma-
  *    Aldrich Handbook of Stains, Dyes and Indicators (1990); widths estimated from
- *    published spectra (visual fit, ±20 %).
+ *    published spectra (visual fit, ±20 %). Asymmetric bands are two Gaussians: the
+ *    blue-side vibronic shoulder of phenolphthalein P2− (515 nm) and of BTB In2−
+ *    (570 nm), the 480 nm flank of methyl red HIn, and P2−'s near-UV band (374 nm).
  *  - Cu2+(aq) 810 nm ε≈12, Cu(NH3)4 2+ 600 nm ε≈50 (Bjerrum 1941; Cotton & Wilkinson);
  *    lower ammines interpolated between them (band moves to the blue with each NH3).
  *  - FeSCN2+ 460 nm ε≈4700 (Frank & Oswalt, JACS 69 (1947) 1321; λmax 447–480).
@@ -34,15 +36,15 @@ const b = (lambdaMax_nm: number, fwhm_nm: number, epsilonMax_L_mol_cm: number): 
 /** Spectra by species id (free components use their component id). */
 export const SPECTRA: Readonly<Record<string, readonly Band[]>> = {
   // Phenolphthalein: H2P and HP− colourless, P2− pink-magenta.
-  'Php-2': [b(553, 80, 30000)],
+  'Php-2': [b(555, 55, 30000), b(515, 60, 12000), b(374, 60, 9000)],
   // Bromothymol blue: HIn− yellow, In2− blue.
-  'HBTB-': [b(432, 90, 16000)],
-  'BTB-2': [b(617, 95, 38000)],
+  'HBTB-': [b(432, 110, 20000)],
+  'BTB-2': [b(617, 75, 38000), b(570, 90, 14000)],
   // Methyl orange: HIn red (quinoid), In− yellow (azo).
   HMO: [b(507, 95, 40000)],
   'MO-': [b(464, 110, 27000)],
   // Methyl red: HIn red, In− yellow.
-  HMR: [b(522, 90, 40000)],
+  HMR: [b(525, 75, 40000), b(480, 80, 14000)],
   'MR-': [b(430, 100, 20000)],
   // Thymol blue: H2In red, HIn− yellow, In2− blue.
   H2TB: [b(544, 90, 30000)],
