@@ -108,30 +108,43 @@ function findSyntaxError(text: string): number {
 
 /** Walks the parsed JSON without recursion; returns the first structural problem or null. */
 export function checkStructure(root: unknown): ExperimentIssue | null {
-  type Entry = { v: unknown; path: PropertyKey[]; depth: number };
-  const stack: Entry[] = [{ v: root, path: [], depth: 0 }];
+  // Each entry keeps its parent and key; a path is only built for the problem it reports.
+  type Entry = { v: unknown; parent: Entry | null; key: PropertyKey; depth: number };
+  const pathOf = (e: Entry | null, extra?: PropertyKey): string => {
+    const keys: PropertyKey[] = extra === undefined ? [] : [extra];
+    for (let x = e; x?.parent; x = x.parent) keys.push(x.key);
+    return formatPath(keys.reverse());
+  };
+  const stack: Entry[] = [{ v: root, parent: null, key: '', depth: 0 }];
   let nodes = 0;
   while (stack.length > 0) {
-    const { v, path, depth } = stack.pop()!;
-    if (++nodes > LIMITS.maxNodes) return { path: formatPath(path), message: `too many values in the file (more than ${LIMITS.maxNodes})` };
+    const e = stack.pop()!;
+    const v = e.v;
+    if (++nodes > LIMITS.maxNodes) return { path: pathOf(e), message: `too many values in the file (more than ${LIMITS.maxNodes})` };
     if (typeof v === 'string') {
-      if (v.length > LIMITS.maxStringLength) return { path: formatPath(path), message: `string too long (${v.length} characters; the limit is ${LIMITS.maxStringLength})` };
+      if (v.length > LIMITS.maxStringLength) return { path: pathOf(e), message: `string too long (${v.length} characters; the limit is ${LIMITS.maxStringLength})` };
       continue;
     }
     if (v === null || typeof v !== 'object') continue;
-    if (depth >= LIMITS.maxDepth) return { path: formatPath(path.slice(0, LIMITS.maxDepth)), message: `nesting too deep (more than ${LIMITS.maxDepth} levels)` };
+    if (e.depth >= LIMITS.maxDepth) return { path: pathOf(e), message: `nesting too deep (more than ${LIMITS.maxDepth} levels)` };
+    const depth = e.depth + 1;
     if (Array.isArray(v)) {
-      if (v.length > LIMITS.maxArrayLength) return { path: formatPath(path), message: `array too long (${v.length} entries; the limit is ${LIMITS.maxArrayLength})` };
-      for (let i = v.length - 1; i >= 0; i--) stack.push({ v: v[i], path: [...path, i], depth: depth + 1 });
+      if (v.length > LIMITS.maxArrayLength) return { path: pathOf(e), message: `array too long (${v.length} entries; the limit is ${LIMITS.maxArrayLength})` };
+      for (let i = v.length - 1; i >= 0; i--) {
+        const c = v[i];
+        // numbers, booleans and nulls need no entry of their own
+        if (c !== null && (typeof c === 'object' || typeof c === 'string')) stack.push({ v: c, parent: e, key: i, depth });
+        else nodes++;
+      }
       continue;
     }
     const keys = Object.keys(v);
-    if (keys.length > LIMITS.maxObjectKeys) return { path: formatPath(path), message: `object has too many keys (${keys.length}; the limit is ${LIMITS.maxObjectKeys})` };
+    if (keys.length > LIMITS.maxObjectKeys) return { path: pathOf(e), message: `object has too many keys (${keys.length}; the limit is ${LIMITS.maxObjectKeys})` };
     for (const k of keys) {
-      if (FORBIDDEN_KEYS.has(k)) return { path: formatPath([...path, k]), message: `the key "${k}" is not allowed` };
-      if (k.length > LIMITS.maxStringLength) return { path: formatPath(path), message: 'key too long' };
+      if (FORBIDDEN_KEYS.has(k)) return { path: pathOf(e, k), message: `the key "${k}" is not allowed` };
+      if (k.length > LIMITS.maxStringLength) return { path: pathOf(e), message: 'key too long' };
     }
-    for (let i = keys.length - 1; i >= 0; i--) stack.push({ v: (v as Record<string, unknown>)[keys[i]], path: [...path, keys[i]], depth: depth + 1 });
+    for (let i = keys.length - 1; i >= 0; i--) stack.push({ v: (v as Record<string, unknown>)[keys[i]], parent: e, key: keys[i], depth });
   }
   return null;
 }
