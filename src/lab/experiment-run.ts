@@ -49,6 +49,7 @@ export class ExperimentRun {
         tracer: colour,
       });
     }
+    for (const r of experiment.rods) this.world.addRod({ id: r.id, position: r.pose.position, orientation: r.pose.quaternion, radius: r.radius, length: r.length });
     for (const d of experiment.droppers) this.dropperConc.set(d.id, hexToLinear(d.color ?? WATER_COLOR));
     this.world.addFaucet({ id: 'faucet', position: new Vec3(...DEFAULT_FAUCET_POSITION), flow: 0, tracer: hexToLinear(WATER_COLOR), on: false });
   }
@@ -66,7 +67,7 @@ export class ExperimentRun {
     const w = this.world;
     const t = w.time + w.dt;
     for (const [id, track] of this.compiled.tracks) {
-      if (!w.hasContainer(id)) continue;
+      if (!w.hasObject(id)) continue;
       track.sample(t, _p, _q);
       w.setPose(id, _p, _q);
     }

@@ -11,6 +11,8 @@ import type { Quat } from './math/quat';
 import { Vec3 } from './math/vec3';
 import { Heightfield } from './surface/heightfield';
 import { GRAVITY } from './pouring/weir';
+import { COLOUR_CHANNELS, ContainerMixing } from './mixing';
+import { ContainerStirring } from './stirring';
 
 export interface ContainerSpec {
   id: string;
@@ -26,6 +28,8 @@ export interface ContainerSpec {
 }
 
 const _v = new Vec3();
+const _c = new Float64Array(COLOUR_CHANNELS);
+const _amount = new Float64Array(COLOUR_CHANNELS);
 
 /**
  * Phase speed of the fundamental sloshing mode, m/s: deep-water dispersion
@@ -51,6 +55,10 @@ export class Container {
   pending = 0;
   readonly pendingTracer: Float64Array;
   readonly surface: Heightfield;
+  /** where the colours are: surface lattice and interior plane (MODEL.md §3) */
+  readonly mixing: ContainerMixing;
+  /** the stir detector, dip, spiral waves (MODEL.md §4) */
+  readonly stirring: ContainerStirring;
   /** world up in the cavity-local frame */
   readonly up = new Vec3(0, 1, 0);
   /** the free surface plane offset: n·p = s, m */
@@ -82,6 +90,10 @@ export class Container {
     const n = spec.gridN ?? 32;
     this.surface = new Heightfield(n, spec.shape.profile.maxRadius);
     this.updatePlane();
+    const inv = this.volume > 0 ? 1 / this.volume : 0;
+    for (let k = 0; k < COLOUR_CHANNELS; k++) _c[k] = this.tracer[k] * inv;
+    this.mixing = new ContainerMixing(this.surface, spec.shape.profile, this.volume, _c, this.level);
+    this.stirring = new ContainerStirring(this.surface, spec.shape.profile);
   }
 
   get position(): Vec3 {
@@ -128,6 +140,7 @@ export class Container {
       const rs = vol > 0 ? this.shape.profile.radiusAt(this.level) : 0;
       this.surface.setRadius(rs);
       this.surface.speed = waveSpeed(rs, this.level);
+      this.mixing?.sync(this.level);
       this.surface.limit = Math.max(0.0005, Math.min(0.02, 0.45 * Math.min(this.level, this.shape.profile.height - this.level + 0.01)));
     }
     this.boundRadius = Math.hypot(this.shape.profile.maxRadius + this.shape.wall, this.shape.profile.height * 0.5 + this.shape.wall) + 0.002;
@@ -146,17 +159,25 @@ export class Container {
     this.volume += vol;
     const K = this.tracer.length;
     for (let k = 0; k < K; k++) this.tracer[k] += tracers[offset + k];
+    const inv = vol > 0 ? 1 / vol : 0;
+    for (let k = 0; k < COLOUR_CHANNELS; k++) _c[k] = tracers[offset + k] * inv;
+    this.mixing.inject(localX, localZ, this.level, vol, _c);
     const cell = this.surface.cellAt(localX, localZ);
     this.surface.kick(cell >= 0 ? cell : this.surface.cellAt(0, 0), kick);
     this.surface.wake();
   }
 
-  /** Removes volume v (m³) with its share of each tracer into `out` (amounts). */
-  withdraw(v: number, out: Float64Array): number {
+  /**
+   * Removes volume v (m³) leaving at local (x, z) into `out` (tracer amounts): the colour
+   * channels carry the colour of where it leaves (the colour lattice), the other tracers
+   * their well-mixed share.
+   */
+  withdraw(v: number, out: Float64Array, x = 0, z = 0): number {
     const take = Math.max(0, Math.min(v, this.volume));
     const f = this.volume > 0 ? take / this.volume : 0;
+    this.mixing.extract(x, z, this.level, take, _amount);
     for (let k = 0; k < this.tracer.length; k++) {
-      const q = this.tracer[k] * f;
+      const q = k < COLOUR_CHANNELS ? Math.max(0, Math.min(this.tracer[k], _amount[k])) : this.tracer[k] * f;
       out[k] += q;
       this.tracer[k] -= q;
     }

@@ -12,6 +12,11 @@ export interface ContainerReport {
   tilt_deg: number;
   surface_rms_mm: number;
   color: string;
+  /** 0..1: one minus the normalised spread of colour over the lattices */
+  mixedness: number;
+  vortex: { direction: 'cw' | 'ccw' | null; omega: number; a_mm: number; dip_mm: number };
+  /** the conserved sums of the surface lattice and the interior plane (weights in mL, colour masses in linear RGB·mL) */
+  color_mass: { surface_P: number; surface_Q: number[]; plane_P: number; plane_Q: number[]; injected_P: number; injected_Q: number[]; extracted_P: number; extracted_Q: number[] };
   [extra: string]: unknown;
 }
 
@@ -43,6 +48,7 @@ export function worldReport(world: LiquidWorld): WorldReport {
   const containers: Record<string, ContainerReport> = {};
   for (const c of world.containers) {
     const inv = c.volume > 0 ? 1 / c.volume : 0;
+    const m = c.mixing;
     containers[c.id] = {
       volume_mL: c.volume * ML,
       level_mm: c.level * 1e3,
@@ -50,6 +56,18 @@ export function worldReport(world: LiquidWorld): WorldReport {
       tilt_deg: (c.tilt() * 180) / Math.PI,
       surface_rms_mm: c.surface.rms() * 1e3,
       color: linearToHex(c.tracer[0] * inv, c.tracer[1] * inv, c.tracer[2] * inv),
+      mixedness: c.volume > 0 ? m.mixedness() : 1,
+      vortex: c.stirring.report(),
+      color_mass: {
+        surface_P: m.surface.totalP(),
+        surface_Q: [0, 1, 2].map((k) => m.surface.totalQ(k)),
+        plane_P: m.plane.totalP(),
+        plane_Q: [0, 1, 2].map((k) => m.plane.totalQ(k)),
+        injected_P: m.injectedP,
+        injected_Q: Array.from(m.injected),
+        extracted_P: m.extractedP,
+        extracted_Q: Array.from(m.extracted),
+      },
     };
   }
   const t = world.totals();

@@ -11,6 +11,8 @@ import { Rng } from './math/rng';
 import { Vec3 } from './math/vec3';
 import { ParticlePool } from './particles/pool';
 import { GRAVITY, weirExitSpeed, weirFlow } from './pouring/weir';
+import { Rod, type RodSpec } from './rod';
+import { ContainerStirring, type RodInContainer } from './stirring';
 import { StepTimer } from './step-timer';
 
 export interface WorldOptions {
@@ -64,6 +66,7 @@ const _l = new Vec3();
 const _o = new Vec3();
 const _t = new Vec3();
 const _w = new Vec3();
+const _rodScratch: RodInContainer = { submerged: 0, x: 0, z: 0 };
 
 export class LiquidWorld {
   readonly dt: number;
@@ -73,6 +76,7 @@ export class LiquidWorld {
   readonly gridN: number;
   readonly particles: ParticlePool;
   readonly containers: Container[] = [];
+  readonly rods: Rod[] = [];
   private readonly byId = new Map<string, Container>();
   private readonly faucets: Faucet[] = [];
   private readonly sinks: SinkSpec[] = [];
@@ -119,6 +123,19 @@ export class LiquidWorld {
     return c;
   }
 
+  addRod(spec: RodSpec): Rod {
+    if (this.byId.has(spec.id) || this.rods.some((r) => r.id === spec.id)) throw new Error(`duplicate object id ${JSON.stringify(spec.id)}`);
+    const r = new Rod(spec);
+    this.rods.push(r);
+    return r;
+  }
+
+  rod(id: string): Rod {
+    const r = this.rods.find((x) => x.id === id);
+    if (!r) throw new Error(`no rod ${JSON.stringify(id)}`);
+    return r;
+  }
+
   container(id: string): Container {
     const c = this.byId.get(id);
     if (!c) throw new Error(`no container ${JSON.stringify(id)}`);
@@ -146,9 +163,15 @@ export class LiquidWorld {
     this.sinks.push({ id: spec.id, min: new Vec3().copy(spec.min), max: new Vec3().copy(spec.max) });
   }
 
-  /** Sets an object's pose; read at the next step. */
+  /** Sets an object's pose (a container or a rod); read at the next step. */
   setPose(id: string, position: Readonly<Vec3>, orientation: Readonly<Quat>): void {
-    this.container(id).kin.setPose(position, orientation);
+    const c = this.byId.get(id);
+    if (c) c.kin.setPose(position, orientation);
+    else this.rod(id).kin.setPose(position, orientation);
+  }
+
+  hasObject(id: string): boolean {
+    return this.byId.has(id) || this.rods.some((r) => r.id === id);
   }
 
   /**
@@ -195,8 +218,10 @@ export class LiquidWorld {
     const t0 = this.timer.now();
     const dt = this.dt;
     let maxSub = 0;
+    for (const r of this.rods) r.kin.update(dt);
     for (const c of this.containers) {
       c.kin.update(dt);
+      this.measureRods(c);
       c.updatePlane();
       c.driveSurface(this.gravity);
       this.pour(c, dt);
@@ -205,6 +230,8 @@ export class LiquidWorld {
     this.stepParticles(dt);
     for (const c of this.containers) {
       c.updatePlane();
+      const boost = c.stirring.step(dt, c.level, this.rodFor(c), this.rodRadius, c.volume > 0 ? c.mixing.surface : null);
+      c.mixing.step(dt, boost);
       c.surface.step(dt);
       maxSub = Math.max(maxSub, c.surface.lastSubsteps);
     }
@@ -212,6 +239,41 @@ export class LiquidWorld {
     this.time += dt;
     this.steps++;
     this.timer.record(this.timer.now() - t0);
+  }
+
+  private readonly rodIn: RodInContainer = { submerged: 0, x: 0, z: 0 };
+  private rodRadius = 0.003;
+  private readonly toLocalBound = new Map<Container, { p: (w: Readonly<Vec3>, o: Vec3) => Vec3; d: (w: Readonly<Vec3>, o: Vec3) => Vec3 }>();
+
+  /** The rods dipped in container c: their displaced volume (sets c.displaced). */
+  private measureRods(c: Container): void {
+    let displaced = 0;
+    for (const r of this.rods) {
+      const m = this.measure(c, r, _rodScratch);
+      if (m.submerged > 0) displaced += ContainerStirring.displaced(r.radius, m.submerged);
+    }
+    c.displaced = Math.min(displaced, Math.max(0, c.shape.profile.totalVolume - c.volume));
+  }
+
+  private measure(c: Container, r: Rod, out: RodInContainer): RodInContainer {
+    let f = this.toLocalBound.get(c);
+    if (!f) {
+      f = { p: (w, o) => c.toLocal(w, o), d: (w, o) => c.orientation.unrotate(w, o) };
+      this.toLocalBound.set(c, f);
+    }
+    return ContainerStirring.measure(r, f.p, f.d, c.up, c.planeOffset, c.shape.profile, out);
+  }
+
+  /** The first rod in container c's liquid, or null. */
+  private rodFor(c: Container): RodInContainer | null {
+    for (const r of this.rods) {
+      const m = this.measure(c, r, this.rodIn);
+      if (m.submerged > 0) {
+        this.rodRadius = r.radius;
+        return m;
+      }
+    }
+    return null;
   }
 
   /** Liquid above the capacity at the current tilt leaves over the lowest lip point (weir law). */
@@ -230,7 +292,8 @@ export class LiquidWorld {
       const q = weirFlow(head, width, this.gravity);
       const out = Math.min(excess, c.volume, q * dt);
       if (out > 0) {
-        c.withdraw(out, c.pendingTracer);
+        const r = c.shape.profile.radiusAt(c.level) * 0.9;
+        c.withdraw(out, c.pendingTracer, r * Math.cos(c.lip.phi), r * Math.sin(c.lip.phi));
         c.pending += out;
         c.outflowRate = out / dt;
         c.head = head;
