@@ -5,7 +5,7 @@
 
 import { compileExperiment, type CompiledExperiment, type Experiment, type TimedEvent } from '../experiment/index';
 import { Quat } from '../liquid/math/quat';
-import { hexToLinear } from '../liquid/math/srgb';
+import { hexToDye } from '../liquid/dye';
 import { Vec3 } from '../liquid/math/vec3';
 import { worldReport, type WorldReport } from '../liquid/report';
 import { LiquidWorld } from '../liquid/world';
@@ -39,7 +39,7 @@ export class ExperimentRun {
     this.world = new LiquidWorld({ dt: opts.dt, particleCapacity: opts.particleCapacity ?? 40000, gridN: opts.gridN });
     this.compiled = compileExperiment(experiment);
     for (const c of experiment.containers) {
-      const colour = hexToLinear(c.contents.color ?? WATER_COLOR);
+      const colour = hexToDye(c.contents.color ?? WATER_COLOR);
       this.world.addContainer({
         id: c.id,
         shape: c.shape,
@@ -50,8 +50,8 @@ export class ExperimentRun {
       });
     }
     for (const r of experiment.rods) this.world.addRod({ id: r.id, position: r.pose.position, orientation: r.pose.quaternion, radius: r.radius, length: r.length });
-    for (const d of experiment.droppers) this.dropperConc.set(d.id, hexToLinear(d.color ?? WATER_COLOR));
-    this.world.addFaucet({ id: 'faucet', position: new Vec3(...DEFAULT_FAUCET_POSITION), flow: 0, tracer: hexToLinear(WATER_COLOR), on: false });
+    for (const d of experiment.droppers) this.dropperConc.set(d.id, hexToDye(d.color ?? WATER_COLOR));
+    this.world.addFaucet({ id: 'faucet', position: new Vec3(...DEFAULT_FAUCET_POSITION), flow: 0, tracer: hexToDye(WATER_COLOR), on: false });
   }
 
   get time(): number {

@@ -1,5 +1,5 @@
 // One piece of glassware holding volume liquid (MODEL.md §1–2): a shape, a kinematic pose,
-// the liquid volume (m³) with its conserved tracer amounts (K channels; 0..2 = linear-RGB
+// the liquid volume (m³) with its conserved tracer amounts (K channels; 0..2 = dye
 // colour mass), and the free surface. The free surface is the world-horizontal plane
 // n·p = s in cavity-local coordinates (n = world up seen from the container), found so that
 // the cavity below it holds the volume, with the wave heightfield on top of it.
@@ -21,7 +21,7 @@ export interface ContainerSpec {
   orientation: Readonly<Quat>;
   /** initial liquid volume, m³ */
   volume_m3?: number;
-  /** tracer concentrations of the initial liquid, per m³ (linear RGB first) */
+  /** tracer concentrations of the initial liquid, per m³ (dye optical densities first, see dye.ts) */
   tracer?: ArrayLike<number>;
   /** surface grid cells across the widest diameter */
   gridN?: number;

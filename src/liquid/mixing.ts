@@ -1,7 +1,7 @@
 // Where the colours are inside one container (MODEL.md §3): the surface lattice under the
 // free surface and the interior plane through the axis, kept in step with the container's
 // liquid. Weights are in mL of liquid (ΣP = volume in mL on each lattice), colour masses in
-// linear-RGB·mL. Inflow injects at the entry point; outflow extracts where the liquid leaves
+// optical density·mL (dye.ts). Inflow injects at the entry point; outflow extracts where the liquid leaves
 // and reports the colour it carried, which is what the container's colour tracers lose — so
 // the container's colour amounts equal the surface lattice's ΣQ (×1e-6 m³/mL) at all times.
 
@@ -20,7 +20,7 @@ const ML = 1e6;
 export class ContainerMixing {
   readonly surface: SurfaceLattice;
   readonly plane: InteriorPlane;
-  /** colour mass that entered or left through inject/extract, for the conservation check (linear RGB·mL) */
+  /** colour mass that entered or left through inject/extract, for the conservation check (optical density·mL) */
   readonly injected = new Float64Array(COLOUR_CHANNELS);
   readonly extracted = new Float64Array(COLOUR_CHANNELS);
   injectedP = 0;
@@ -85,7 +85,7 @@ export class ContainerMixing {
     return _ij;
   }
 
-  /** Liquid of colour c (linear RGB) and volume (m³) arriving at local (x, z) at the surface. */
+  /** Liquid of colour c (dye optical densities) and volume (m³) arriving at local (x, z) at the surface. */
   inject(x: number, z: number, level: number, volume_m3: number, c: ArrayLike<number>): void {
     const mL = volume_m3 * ML;
     if (!(mL > 0)) return;
@@ -99,7 +99,7 @@ export class ContainerMixing {
 
   /**
    * Liquid leaving at local (x, z) (the lip): removes it from both lattices and writes the
-   * colour mass it carried (linear RGB·m³, from the surface lattice) into outAmount.
+   * colour mass it carried (optical density·m³, from the surface lattice) into outAmount.
    */
   extract(x: number, z: number, level: number, volume_m3: number, outAmount: Float64Array): void {
     const mL = volume_m3 * ML;

@@ -2,7 +2,7 @@
 // units at the edge: mL, mm, degrees, sRGB hex. Fields are added by later layers (colour
 // lattice, vortex, chemistry), never renamed.
 
-import { linearToHex } from './math/srgb';
+import { dyeToHex } from './dye';
 import type { LiquidWorld } from './world';
 
 export interface ContainerReport {
@@ -15,7 +15,7 @@ export interface ContainerReport {
   /** 0..1: one minus the normalised spread of colour over the lattices */
   mixedness: number;
   vortex: { direction: 'cw' | 'ccw' | null; omega: number; a_mm: number; dip_mm: number };
-  /** the conserved sums of the surface lattice and the interior plane (weights in mL, colour masses in linear RGB·mL) */
+  /** the conserved sums of the surface lattice and the interior plane (weights in mL, colour masses in optical density·mL, see dye.ts) */
   color_mass: { surface_P: number; surface_Q: number[]; plane_P: number; plane_Q: number[]; injected_P: number; injected_Q: number[]; extracted_P: number; extracted_Q: number[] };
   [extra: string]: unknown;
 }
@@ -55,7 +55,7 @@ export function worldReport(world: LiquidWorld): WorldReport {
       capacity_mL: c.capacity * ML,
       tilt_deg: (c.tilt() * 180) / Math.PI,
       surface_rms_mm: c.surface.rms() * 1e3,
-      color: linearToHex(c.tracer[0] * inv, c.tracer[1] * inv, c.tracer[2] * inv),
+      color: dyeToHex(c.tracer[0] * inv, c.tracer[1] * inv, c.tracer[2] * inv),
       mixedness: c.volume > 0 ? m.mixedness() : 1,
       vortex: c.stirring.report(),
       color_mass: {

@@ -19,7 +19,7 @@ export interface WorldOptions {
   /** fixed step, s (default 1/120) */
   dt?: number;
   particleCapacity?: number;
-  /** tracer channels carried by the liquid (≥ 3: linear RGB first) */
+  /** tracer channels carried by the liquid (≥ 3: dye optical densities first, see dye.ts) */
   tracers?: number;
   /** volume of one particle, m³ (1/N of MODEL.md); default 0.02 mL */
   particleVolume?: number;

@@ -1,5 +1,5 @@
 // The particle liquid of MODEL.md §1: points in free fall that carry a volume (m³) and K
-// conserved tracer amounts (channels 0..2 are linear-RGB colour mass, m³·colour; chemistry
+// conserved tracer amounts (channels 0..2 are dye colour mass, optical density·m³; chemistry
 // adds its own). A fixed-capacity struct-of-arrays pool: nothing is allocated per step.
 // Removal swaps the last live particle into the hole, so order stays deterministic.
 
