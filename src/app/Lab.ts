@@ -15,7 +15,7 @@ import { LabView } from '../view/LabView';
 import { bench, dropperBottle, glassRod, testTubeRack, WASH_NOZZLE, washBottle } from '../view/props';
 import { FrameStats } from './FrameStats';
 import { Hud } from './hud';
-import { createLabWorld, PARTICLE_CAPACITY } from './labWorld';
+import { createLabWorld, PARTICLE_CAPACITY, ROD_REST } from './labWorld';
 import { BENCH, CONTAINERS, DROPPERS, LAB_OFFSET, ROD, SINK, WASH_BOTTLE } from './layout';
 
 /** One drop, m³ (0.05 mL) */
@@ -82,7 +82,7 @@ export class Lab {
     }
     const rod = glassRod(ROD.length, ROD.radius, ROD.id);
     v.addProp(ROD.id, rod, true);
-    this.grabbables.add({ id: ROD.id, name: ROD.name, kind: 'rod', position: new Vec3(...ROD.position), orientation: new Quat().setAxisAngle(new Vec3(0, 0, 1), -Math.PI / 2), grabHeight: ROD.length * 0.5 });
+    this.grabbables.add({ id: ROD.id, name: ROD.name, kind: 'rod', position: new Vec3(...ROD.position), orientation: ROD_REST.clone(), grabHeight: ROD.length * 0.5 });
     for (const d of DROPPERS) {
       v.addProp(d.id, dropperBottle(d.id, d.name, d.colour), true);
       this.grabbables.add({ id: d.id, name: d.name, kind: 'dropper', position: new Vec3(...d.position), orientation: new Quat(), grabHeight: 0.06, colour: d.colour });

@@ -5,13 +5,16 @@ import { PRESETS } from '../liquid/geometry/shape';
 import { Quat } from '../liquid/math/quat';
 import { Vec3 } from '../liquid/math/vec3';
 import { LiquidWorld } from '../liquid/world';
-import { CONTAINERS, type ContainerSpec, SINK } from './layout';
+import { CONTAINERS, type ContainerSpec, ROD, SINK } from './layout';
 
 export const PARTICLE_CAPACITY = 12000;
+/** the rod lies on the bench along +x (its axis, local +y, turned −90° about z) */
+export const ROD_REST = new Quat().setAxisAngle(new Vec3(0, 0, 1), -Math.PI / 2);
 
 export function createLabWorld(): LiquidWorld {
   const world = new LiquidWorld({ particleCapacity: PARTICLE_CAPACITY, tracers: 3 });
   for (const spec of CONTAINERS) addSpec(world, spec);
+  world.addRod({ id: ROD.id, position: new Vec3(...ROD.position), orientation: ROD_REST, radius: ROD.radius, length: ROD.length });
   world.addSink({ id: 'sink', min: new Vec3(...SINK.min), max: new Vec3(...SINK.max) });
   world.addFaucet({ id: 'faucet', position: new Vec3(...SINK.faucet), flow: SINK.flow_m3s, tracer: [0.78, 0.88, 0.97], on: false });
   return world;

@@ -17,6 +17,8 @@ export interface MeniscusHook {
   clientOf(x: number, y: number, z: number): { x: number; y: number };
   /** the XR hands: handedness, grip position in the scene (m) and what each holds */
   xrHands(): { handedness: string; position: { x: number; y: number; z: number }; held: string | null }[];
+  /** the vortex in a container (MODEL.md §4): direction seen from above, ω (rad/s), a, dip */
+  vortex(id: string): { direction: 'cw' | 'ccw' | null; omega: number; a_mm: number; dip_mm: number } | null;
   held(): string | null;
   particles(): number;
   xrPresenting(): boolean;
@@ -43,6 +45,10 @@ export function installHook(lab: Lab | null, ready: Promise<void>, xrDevice: unk
         const p = h.space.getWorldPosition(new Vector3());
         return { handedness: h.handedness, position: { x: p.x, y: p.y, z: p.z }, held: h.held?.id ?? null };
       }),
+    vortex: (id) => {
+      const c = lab!.world.containers.find((x) => x.id === String(id)) as { stirring?: { report(): ReturnType<MeniscusHook['vortex']> } } | undefined;
+      return c?.stirring ? { ...c.stirring.report()! } : null;
+    },
     held: () => lab!.desktop.held?.id ?? lab!.xr.hands.find((h) => h.held)?.held?.id ?? null,
     particles: () => lab!.world.particles.count,
     xrPresenting: () => lab!.view.renderer.xr.isPresenting,

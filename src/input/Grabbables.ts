@@ -1,6 +1,6 @@
 // The objects a hand or a pointer can pick up, with their poses in model coordinates (SI m,
 // bench top y = 0). Every pose change goes through setPose(): containers forward it to the
-// model (world.setPose); props (rod, droppers, wash bottle) keep it here for the view.
+// model (world.setPose), so does the rod; the droppers and wash bottle keep it here for the view.
 
 import type { Quat } from '../liquid/math/quat';
 import { Vec3 } from '../liquid/math/vec3';
@@ -26,7 +26,8 @@ export interface Grabbable {
 }
 
 export interface PoseSink {
-  hasContainer(id: string): boolean;
+  /** true for the ids the model simulates (containers and the rod) */
+  hasObject(id: string): boolean;
   setPose(id: string, position: Readonly<Vec3>, orientation: Readonly<Quat>): void;
 }
 
@@ -54,7 +55,7 @@ export class Grabbables {
     if (!g || !position.isFinite()) return;
     g.position.copy(position);
     g.orientation.copy(orientation).normalize();
-    if (g.kind === 'container' && this.sink.hasContainer(id)) this.sink.setPose(id, g.position, g.orientation);
+    if (this.sink.hasObject(id)) this.sink.setPose(id, g.position, g.orientation);
   }
 
   /** Puts everything back where it started (the liquid stays where it is). */

@@ -108,7 +108,11 @@ export function glassRod(length: number, radius: number, id: string): Group {
   const core = new Mesh(new CylinderGeometry(radius * 0.45, radius * 0.45, length, 8), new MeshLambertMaterial({ color: 0xdde8ee }));
   core.position.y = length / 2;
   core.userData.pickId = id;
-  g.add(core, m);
+  // a fatter, undrawn proxy so that a 6 mm rod is easy to pick with a mouse or a finger
+  const proxy = new Mesh(new CylinderGeometry(radius * 4, radius * 4, length, 8), new MeshBasicMaterial({ visible: false }));
+  proxy.position.y = length / 2;
+  proxy.userData.pickId = id;
+  g.add(core, m, proxy);
   return g;
 }
 

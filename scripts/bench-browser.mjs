@@ -1,0 +1,116 @@
+#!/usr/bin/env node
+// Browser benchmark: loads the lab in headless Chromium, runs a scripted pour (mouse drag +
+// wheel tilt) and a stir (the rod dragged in circles in the 250 mL beaker), then reports
+// sim+JS ms per frame (median, p95: performance.now() around input → world.advance → view
+// sync in the page), frame time, time to first frame and the gzipped JS size.
+//   node scripts/bench-browser.mjs [--json] [--gl=auto|swiftshader|llvmpipe|both]
+// CPU renderers (SwiftShader, llvmpipe): frame rates here are not a headset's.
+
+import { readdirSync, readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { gzipSync } from 'node:zlib';
+import { ensureBuild, glArgs, launch, repo, requireChromium, serveDist } from './browser-env.mjs';
+
+const argv = process.argv.slice(2);
+const json = argv.includes('--json');
+const glOpt = argv.find((a) => a.startsWith('--gl='))?.slice(5) ?? 'auto';
+const log = (...a) => json || console.log(...a);
+
+requireChromium();
+ensureBuild();
+
+function jsSize() {
+  const dir = join(repo, 'dist', 'assets');
+  let all = 0;
+  let initial = 0;
+  for (const f of readdirSync(dir).filter((x) => x.endsWith('.js'))) {
+    const gz = gzipSync(readFileSync(join(dir, f)), { level: 9 }).length;
+    all += gz;
+    if (!f.startsWith('iwer')) initial += gz; // IWER loads only with ?xr=emulate
+  }
+  return { js_gzip_kB: +(initial / 1024).toFixed(1), js_gzip_with_iwer_kB: +(all / 1024).toFixed(1) };
+}
+
+async function run(kind) {
+  const { server, url } = await serveDist();
+  const browser = await launch(glArgs(kind === 'llvmpipe' ? 'mesa' : kind));
+  try {
+    const page = await browser.context.newPage();
+    await page.setViewportSize({ width: 1280, height: 720 });
+    const t0 = Date.now();
+    await page.goto(url);
+    await page.waitForFunction(() => window.meniscus !== undefined);
+    await page.evaluate(() => window.meniscus.ready);
+    const loadToFirstFrame = Date.now() - t0;
+    const renderer = await page.evaluate(() => window.meniscus.renderer());
+    const at = (id, dy) => page.evaluate(([i, h]) => window.meniscus.clientPoint(i, h), [id, dy]);
+    const model = (x, y, z) => page.evaluate(([a, b, c]) => window.meniscus.clientOf(a, b, c), [x, y, z]);
+    // idle 2 s
+    await page.waitForTimeout(2000);
+    const idle = await page.evaluate(() => window.meniscus.stats());
+    // pour: the 250 mL beaker over the 100 mL one, tilted for 3 s, set back
+    const g = await at('beaker-250', 0.047);
+    const b = await page.evaluate(() => window.meniscus.worldPoint('beaker-100', 0));
+    const to = await model(b.x - 0.068, 0.177, b.z + 0.5);
+    await page.mouse.move(g.x, g.y);
+    await page.mouse.down();
+    await page.mouse.move(to.x, to.y, { steps: 10 });
+    for (let i = 0; i < 7; i++) {
+      await page.mouse.wheel(0, 100);
+      await page.waitForTimeout(100);
+    }
+    await page.waitForTimeout(2500);
+    await page.mouse.wheel(0, -2000);
+    await page.waitForTimeout(500);
+    await page.mouse.move(g.x, g.y, { steps: 5 });
+    await page.mouse.up();
+    // stir: the rod in circles inside the 250 mL beaker for 4 s
+    const rod = await at('rod', 0.125);
+    const c = await page.evaluate(() => window.meniscus.worldPoint('beaker-250', 0));
+    await page.mouse.move(rod.x, rod.y);
+    await page.mouse.down();
+    const t1 = Date.now();
+    for (let k = 0; Date.now() - t1 < 4000; k++) {
+      const a = k * 0.5;
+      const p = await model(c.x + 0.018 * Math.cos(a), 0.1, c.z + 0.5 + 0.018 * Math.sin(a));
+      await page.mouse.move(p.x, p.y);
+      await page.waitForTimeout(30);
+    }
+    await page.mouse.up();
+    const stats = await page.evaluate(() => window.meniscus.stats());
+    const rep = await page.evaluate(() => window.meniscus.report());
+    return {
+      renderer,
+      viewport: '1280x720',
+      idle_fps: +(1000 / Math.max(1, idle.frame_ms_median)).toFixed(1),
+      sim_js_ms_median: +stats.js_ms_median.toFixed(2),
+      sim_js_ms_p95: +stats.js_ms_p95.toFixed(2),
+      frame_ms_median: +stats.frame_ms_median.toFixed(1),
+      frame_ms_p95: +stats.frame_ms_p95.toFixed(1),
+      fps_median: +(1000 / Math.max(1, stats.frame_ms_median)).toFixed(1),
+      first_frame_ms: Math.round(stats.first_frame_ms),
+      load_to_first_frame_ms: loadToFirstFrame,
+      frames: stats.frames,
+      poured_mL: +(rep.containers['beaker-100'].volume_mL - 30).toFixed(1),
+      drift_mL: rep.totals.drift_mL,
+    };
+  } finally {
+    await browser.close();
+    server.close();
+  }
+}
+
+const kinds = glOpt === 'both' ? ['swiftshader', 'llvmpipe'] : [glOpt];
+const results = [];
+for (const k of kinds) {
+  log(`running (${k}) …`);
+  results.push({ gl: k, ...(await run(k)) });
+}
+const out = { ...jsSize(), targets: { sim_js_ms: 2, first_frame_ms: 2000, js_gzip_kB: 400 }, runs: results };
+if (json) console.log(JSON.stringify(out, null, 2));
+else {
+  console.log(`JS ${out.js_gzip_kB} kB gzipped (${out.js_gzip_with_iwer_kB} kB with IWER)`);
+  for (const r of results) {
+    console.log(`${r.gl}: ${r.renderer}\n  sim+JS ${r.sim_js_ms_median} ms median, ${r.sim_js_ms_p95} ms p95; frame ${r.frame_ms_median} ms (${r.fps_median} fps, idle ${r.idle_fps} fps); first frame ${r.first_frame_ms} ms`);
+  }
+}
