@@ -57,6 +57,8 @@ export const ARC_FRAMES = 12;
 export const STIR_TIP_ABOVE_BOTTOM = 0.01;
 /** Drip: the dropper's tip sits this far above the receiver's rim, m. */
 export const DRIP_TIP_ABOVE_RIM = 0.03;
+/** A pouring glass keeps at least this far above the bench, m. */
+const BENCH_MARGIN = 0.002;
 /** Rods and droppers travel this far above a rim when they carry over it, m. */
 const CARRY_CLEARANCE = 0.02;
 
@@ -177,7 +179,9 @@ export function pourAzimuth(a: Extract<ActionSpec, { kind: 'pour' }>, fromPos: R
  * just outside `into`'s near rim and POUR_LIP_CLEARANCE above it, yawed so that the spout
  * faces `into`. Then tilt toward `into` about the lip (POUR_TILT_S, ARC_FRAMES keyframes): the
  * lip stays at its height and slides in over the rim, to POUR_LIP_INSET·R inside the near rim,
- * only as fast as the tilt lifts the glass body clear of the rim. Hold for the pour's time,
+ * only as fast as the tilt lifts the glass body clear of the rim (so a small tilt stops short
+ * of that). A glass too tall to hang its lip there without touching the bench starts with the
+ * lip higher and lowers it as the tilt lifts the base. Hold for the pour's time,
  * tilt back the same way, and return to the starting pose.
  */
 function compilePour(a: Extract<ActionSpec, { kind: 'pour' }>, tA: PoseTrack, sA: ContainerShape, tB: PoseTrack, sB: ContainerShape): void {
@@ -192,10 +196,9 @@ function compilePour(a: Extract<ActionSpec, { kind: 'pour' }>, tA: PoseTrack, sA
   const phi = pourLipAzimuth(sA);
   const yaw = yawFor(phi, alpha);
   const lip = lipLocal(sA, phi);
-  const lipY = Math.max(rim.y + POUR_LIP_CLEARANCE, lip.y + 0.002);
-  const clear = lipY - rim.y;
   const gap = sA.wall + sB.wall + 0.002;
-  const inset = (th: number) => (th >= Math.PI / 2 - 1e-9 ? POUR_LIP_INSET * RB : -gap + Math.min(POUR_LIP_INSET * RB + gap, 0.8 * clear * Math.tan(th)));
+  const inset = (th: number, clear: number) => (th >= Math.PI / 2 - 1e-9 ? POUR_LIP_INSET * RB : -gap + Math.min(POUR_LIP_INSET * RB + gap, 0.8 * clear * Math.tan(th)));
+  const origin = new Vec3();
 
   const n = ARC_FRAMES + 1;
   const times = new Float64Array(n + 1);
@@ -207,8 +210,10 @@ function compilePour(a: Extract<ActionSpec, { kind: 'pour' }>, tA: PoseTrack, sA
   for (let k = 0; k <= n; k++) {
     const th = (a.tilt * k) / n;
     tiltQuat(th, alpha, yaw, q);
-    const d = RB - inset(th);
     q.rotate(lip, v);
+    // A tall glass that would reach the bench holds its lip higher, until the tilt lifts it.
+    const lipY = Math.max(rim.y + POUR_LIP_CLEARANCE, v.y - lowestPoint(sA, origin, q) + BENCH_MARGIN);
+    const d = RB - inset(th, lipY - rim.y);
     times[k] = t1 + (POUR_TILT_S * k) / n;
     pos[3 * k] = rim.x - dx * d - v.x;
     pos[3 * k + 1] = lipY - v.y;

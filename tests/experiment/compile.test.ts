@@ -83,6 +83,20 @@ describe('pour', () => {
     // the axis tips toward the receiver
     expect(axis.x * (rr.x - lip.x) + axis.z * (rr.z - lip.z)).toBeGreaterThan(0);
   });
+  it('pours from a tall test tube without putting it through the bench', () => {
+    const { exp: e, c: cc } = compiled('examples/precipitate-agcl.json');
+    const T = container(e, 'silver');
+    const R = container(e, 'salt');
+    const rr = rimCentre(R.shape, R.pose.position, R.pose.quaternion);
+    for (let t = 0; t <= e.actions[0].end; t += 0.01) {
+      const { p, q } = poseOf(cc, 'silver', t);
+      expect(lowestPoint(T.shape, p, q)).toBeGreaterThan(-1e-6);
+    }
+    const { p, q } = poseOf(cc, 'silver', 0.5 + timing.POUR_CARRY_S + timing.POUR_TILT_S + 1);
+    const lip = lipWorld(T, p, q);
+    expect(lip.y - rr.y).toBeCloseTo(POUR_LIP_CLEARANCE, 9);
+    expect(Math.hypot(lip.x - rr.x, lip.z - rr.z)).toBeLessThan(0.0335);
+  });
 });
 
 describe('tilt', () => {
