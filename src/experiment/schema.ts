@@ -48,13 +48,13 @@ const Conc = between(0, 20, 'mol/L');
 
 export const Orientation = {
   /** tips the axis from vertical, deg */
-  tilt_deg: Tilt.optional(),
+  tilt_deg: Tilt.optional().describe('tips the axis from vertical, degrees (0 upright, 180 upside down)'),
   /** the world direction the axis tips toward, deg from +x toward +z */
-  azimuth_deg: Azimuth.optional(),
+  azimuth_deg: Azimuth.optional().describe('the direction the axis tips toward, degrees (0 is +x, 90 is +z)'),
   /** turns the object about its own axis first, deg (the spout's direction) */
-  yaw_deg: Azimuth.optional(),
+  yaw_deg: Azimuth.optional().describe("turns the object about its own axis first, degrees (a beaker's spout is at local +x)"),
   /** [x, y, z, w]; instead of tilt_deg/azimuth_deg/yaw_deg */
-  quaternion: Quaternion.optional(),
+  quaternion: Quaternion.optional().describe('orientation [x, y, z, w], instead of tilt_deg/azimuth_deg/yaw_deg'),
 };
 
 // ---- glassware ----------------------------------------------------------------------------
@@ -107,12 +107,12 @@ export const Contents = z.strictObject({
 
 export const Container = z.strictObject({
   id: Id,
-  preset: Preset.optional(),
-  shape: Shape.optional(),
-  position_mm: Vec3mm,
+  preset: Preset.optional().describe('named glassware; give this or shape'),
+  shape: Shape.optional().describe('explicit inner dimensions in mm; give this or preset'),
+  position_mm: Vec3mm.describe('[x, y, z] mm of the centre of the outer base; y up, bench top y = 0'),
   ...Orientation,
-  contents: Contents.optional(),
-  inflow_color: Color.optional(),
+  contents: Contents.optional().describe('{ volume_mL, color } or { solution, conc_M?, volume_mL, color? } or { mix: [...] }'),
+  inflow_color: Color.optional().describe('colour for liquid poured in that has none of its own'),
 });
 
 export const Dropper = z.strictObject({
@@ -215,16 +215,16 @@ export type ActionKind = (typeof ACTION_KINDS)[number];
 
 export const Action = z.strictObject({
   /** when the action starts, s (default: when the action before it in the file ends) */
-  at_s: Time.optional(),
-  pour: Pour.optional(),
-  move: Move.optional(),
-  tilt: Tilt_.optional(),
-  wait: Wait.optional(),
-  shake: Shake.optional(),
-  keyframes: Keyframes.optional(),
-  stir: Stir.optional(),
-  drip: Drip.optional(),
-  faucet: Faucet.optional(),
+  at_s: Time.optional().describe('start time, s (default: when the previous action in the file ends)'),
+  pour: Pour.optional().describe('carry `from` over `into`, tilt to tilt_deg, hold for_s, bring it back'),
+  move: Move.optional().describe('move an object to to_mm over over_s'),
+  tilt: Tilt_.optional().describe('tip a container in place to tilt_deg toward azimuth_deg'),
+  wait: Wait.optional().describe('do nothing for for_s'),
+  shake: Shake.optional().describe('shake a container back and forth'),
+  keyframes: Keyframes.optional().describe('low-level poses; frame times are relative to at_s'),
+  stir: Stir.optional().describe('stir with a glass rod, cw or ccw as seen from above'),
+  drip: Drip.optional().describe('drops from a dropper into a container'),
+  faucet: Faucet.optional().describe('turn the bench tap on or off'),
 });
 
 export const ExperimentFile = z.strictObject({
@@ -232,7 +232,7 @@ export const ExperimentFile = z.strictObject({
   $schema: z.string().max(LIMITS.maxStringLength).optional(),
   title: z.string().max(200, 'expected a title of at most 200 characters').optional(),
   /** how long to simulate, s (default: 2 s after the last action ends) */
-  until_s: positive(LIMITS.maxTime_s, 'seconds').optional(),
+  until_s: positive(LIMITS.maxTime_s, 'seconds').optional().describe('how long to simulate, s (default: 2 s after the last action)'),
   containers: z.array(Container, { error: typeError('expected an array of containers') }).min(1, 'expected at least one container').max(LIMITS.maxContainers, `expected at most ${LIMITS.maxContainers} containers`),
   droppers: z.array(Dropper).max(LIMITS.maxDroppers, `expected at most ${LIMITS.maxDroppers} droppers`).optional(),
   rods: z.array(Rod).max(LIMITS.maxRods, `expected at most ${LIMITS.maxRods} rods`).optional(),
