@@ -85,6 +85,9 @@ export class SurfaceLattice {
   private readonly dependents: Int32Array;
   private readonly uScratch: Float64Array;
   private readonly wScratch: Float64Array;
+  /** per-face Courant numbers of the current advection sub-step */
+  private readonly cFx: Float64Array;
+  private readonly cFz: Float64Array;
   /** weight and colour mass held while no cell is active (so nothing is lost) */
   private reserveP = 0;
   private readonly reserveQ: Float64Array;
@@ -126,6 +129,8 @@ export class SurfaceLattice {
     this.dependents = new Int32Array(n2);
     this.uScratch = new Float64Array(n2);
     this.wScratch = new Float64Array(n2);
+    this.cFx = new Float64Array(n2);
+    this.cFz = new Float64Array(n2);
     this.reserveQ = new Float64Array(K);
     this.lo = new Float64Array(K).fill(Number.POSITIVE_INFINITY);
     this.hi = new Float64Array(K).fill(Number.NEGATIVE_INFINITY);
@@ -320,26 +325,39 @@ export class SurfaceLattice {
     this.qNext = q;
   }
 
-  /** Donor-cell advection of P and Q on all layers for dt s by face velocities (m/s):
-   * uFace[i] through the +x face of cell i, wFace[i] through its +z face (faces touching an
-   * inactive or out-of-range cell carry nothing). Non-finite velocities count as 0. */
-  advectFaces(uFace: ArrayLike<number>, wFace: ArrayLike<number>, dt: number): void {
+  /** Donor-cell advection of P and Q on all layers for dt s by face velocities (m/s) times
+   * scale: uFace[i] through the +x face of cell i, wFace[i] through its +z face (faces touching
+   * an inactive or out-of-range cell carry nothing). Non-finite velocities count as 0. Since the
+   * Rankine field is linear in Ω, faces computed once for Ω = 1 can be reused with scale = Ω. */
+  advectFaces(uFace: ArrayLike<number>, wFace: ArrayLike<number>, dt: number, scale = 1): void {
     this.lastAdvectSubsteps = 0;
-    if (!(dt > 0) || !Number.isFinite(dt) || this.activeCount === 0) return;
+    if (!(dt > 0) || !Number.isFinite(dt) || !Number.isFinite(scale) || this.activeCount === 0) return;
+    const { xFaces, zFaces, cFx, cFz } = this;
     let umax = 0;
     let wmax = 0;
-    for (let f = 0; f < this.xFaceCount; f++) umax = Math.max(umax, absFinite(uFace[this.xFaces[f]]));
-    for (let f = 0; f < this.zFaceCount; f++) wmax = Math.max(wmax, absFinite(wFace[this.zFaces[f]]));
+    for (let f = 0; f < this.xFaceCount; f++) {
+      const v = scale * finite0(uFace[xFaces[f]]);
+      cFx[f] = Number.isFinite(v) ? v : 0;
+      umax = Math.max(umax, Math.abs(cFx[f]));
+    }
+    for (let f = 0; f < this.zFaceCount; f++) {
+      const v = scale * finite0(wFace[zFaces[f]]);
+      cFz[f] = Number.isFinite(v) ? v : 0;
+      wmax = Math.max(wmax, Math.abs(cFz[f]));
+    }
     const courant = (umax / this.cell + wmax / this.cellZ) * dt;
-    if (!(courant > 0)) return;
+    if (!(courant > 0) || !Number.isFinite(courant)) return;
     const need = courant / ADVECTION_CFL;
     const n = Math.min(MAX_SUBSTEPS, Math.max(1, Math.ceil(need)));
     const sub = (dt / n) * (need > n ? n / need : 1);
-    const cx = sub / this.cell;
-    const cz = sub / this.cellZ;
+    // velocities → Courant numbers per sub-step
+    const kx = sub / this.cell;
+    const kz = sub / this.cellZ;
+    for (let f = 0; f < this.xFaceCount; f++) cFx[f] *= kx;
+    for (let f = 0; f < this.zFaceCount; f++) cFz[f] *= kz;
     for (let s = 0; s < n; s++) {
-      this.advectField(this.p, this.pNext, 0, uFace, wFace, cx, cz);
-      for (let k = 0; k < this.channels; k++) this.advectField(this.q, this.qNext, k * this.n3, uFace, wFace, cx, cz);
+      this.advectField(this.p, this.pNext, 0);
+      for (let k = 0; k < this.channels; k++) this.advectField(this.q, this.qNext, k * this.n3);
       this.swap();
     }
     this.lastAdvectSubsteps = n;
@@ -359,24 +377,27 @@ export class SurfaceLattice {
     this.advectFaces(u, w, dt);
   }
 
-  private advectField(src: Float64Array, dst: Float64Array, off: number, u: ArrayLike<number>, w: ArrayLike<number>, c: number, cz: number): void {
-    const { n2, layers, nx, active, xFaces, zFaces } = this;
+  private advectField(src: Float64Array, dst: Float64Array, off: number): void {
+    const { n2, layers, nx, active, xFaces, zFaces, cFx, cFz } = this;
+    const count = this.activeCount;
+    const fx = this.xFaceCount;
+    const fz = this.zFaceCount;
     for (let l = 0; l < layers; l++) {
       const o = off + n2 * l;
-      for (let a = 0; a < this.activeCount; a++) dst[o + active[a]] = src[o + active[a]];
-      for (let f = 0; f < this.xFaceCount; f++) {
-        const i = xFaces[f];
-        const cu = c * finite0(u[i]);
-        const flux = cu > 0 ? cu * src[o + i] : cu * src[o + i + 1];
-        dst[o + i] -= flux;
-        dst[o + i + 1] += flux;
+      for (let a = 0; a < count; a++) dst[o + active[a]] = src[o + active[a]];
+      for (let f = 0; f < fx; f++) {
+        const i = o + xFaces[f];
+        const c = cFx[f];
+        const flux = c > 0 ? c * src[i] : c * src[i + 1];
+        dst[i] -= flux;
+        dst[i + 1] += flux;
       }
-      for (let f = 0; f < this.zFaceCount; f++) {
-        const i = zFaces[f];
-        const cw = cz * finite0(w[i]);
-        const flux = cw > 0 ? cw * src[o + i] : cw * src[o + i + nx];
-        dst[o + i] -= flux;
-        dst[o + i + nx] += flux;
+      for (let f = 0; f < fz; f++) {
+        const i = o + zFaces[f];
+        const c = cFz[f];
+        const flux = c > 0 ? c * src[i] : c * src[i + nx];
+        dst[i] -= flux;
+        dst[i + nx] += flux;
       }
     }
   }
@@ -590,10 +611,6 @@ function finiteNonNeg(v: number): number {
 
 function finite0(v: number | undefined): number {
   return v !== undefined && Number.isFinite(v) ? v : 0;
-}
-
-function absFinite(v: number | undefined): number {
-  return Math.abs(finite0(v));
 }
 
 /** channel k of a colour, 0 if missing or not finite */

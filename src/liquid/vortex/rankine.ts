@@ -129,12 +129,21 @@ function streamFunction(r: number, Omega: number, a: number): number {
   return Omega * a * a * (0.5 + Math.log(r / a));
 }
 
+/** 1 if cell (ix, iz) is in range and active */
+function cellOn(mask: ArrayLike<number>, nx: number, nz: number, ix: number, iz: number): number {
+  return ix >= 0 && iz >= 0 && ix < nx && iz < nz && mask[ix + nx * iz] !== 0 ? 1 : 0;
+}
+
+/** corner stream function values, grown on demand (module scratch: no allocation per call) */
+let psiCorners = new Float64Array(0);
+
 /** Face velocities (m/s) for SurfaceLattice.advectFaces: uFace[i] through the +x face of cell i,
  * wFace[i] through its +z face, from differences of the stream function at the cell corners
  * (u = ∂ψ/∂z, w = −∂ψ/∂x give v = (Ω_r·z, −Ω_r·x)), so the discrete flow has no divergence and
  * colour weight does not pile up. With a mask, every corner that touches a wall (an inactive or
  * out-of-range cell) gets one common ψ (the mean of ψ over those corners): the staircase wall is
- * then a streamline and no flow is lost into it. Writes no allocation. */
+ * then a streamline and no flow is lost into it. The field is linear in Omega: compute it once
+ * for Omega = 1 and pass Ω as advectFaces' scale while a stays put. */
 export function fillRankineFaceVelocity(
   mask: ArrayLike<number> | null,
   nx: number,
@@ -153,34 +162,43 @@ export function fillRankineFaceVelocity(
     wFace.fill(0, 0, n);
     return;
   }
-  const on = (ix: number, iz: number): boolean => ix >= 0 && iz >= 0 && ix < nx && iz < nz && (mask === null || mask[ix + nx * iz] !== 0);
-  /** corner (kx, kz) sits at (kx·d, kz·d); it touches cells kx−1..kx × kz−1..kz */
-  const wall = (kx: number, kz: number): boolean => mask !== null && !(on(kx - 1, kz - 1) && on(kx, kz - 1) && on(kx - 1, kz) && on(kx, kz));
-  const psiTrue = (kx: number, kz: number): number => streamFunction(Math.hypot(kx * d - cx, kz * d - cz), Omega, a);
-  let psiWall = 0;
-  if (mask !== null) {
-    let s = 0;
-    let c = 0;
-    for (let kz = 0; kz <= nz; kz++) {
-      for (let kx = 0; kx <= nx; kx++) {
-        if (!wall(kx, kz)) continue;
-        // only corners of the wall itself (next to some active cell) set the wall's ψ
-        if (!(on(kx - 1, kz - 1) || on(kx, kz - 1) || on(kx - 1, kz) || on(kx, kz))) continue;
-        s += psiTrue(kx, kz);
-        c++;
+  const sx = nx + 1;
+  const nc = sx * (nz + 1);
+  if (psiCorners.length < nc) psiCorners = new Float64Array(nc);
+  const psi = psiCorners;
+  let wallSum = 0;
+  let wallCount = 0;
+  for (let kz = 0; kz <= nz; kz++) {
+    const z = kz * d - cz;
+    for (let kx = 0; kx <= nx; kx++) {
+      const v = streamFunction(Math.sqrt((kx * d - cx) ** 2 + z * z), Omega, a);
+      if (mask !== null) {
+        // corner (kx, kz) touches cells kx−1..kx × kz−1..kz
+        const c = cellOn(mask, nx, nz, kx - 1, kz - 1) + cellOn(mask, nx, nz, kx, kz - 1) + cellOn(mask, nx, nz, kx - 1, kz) + cellOn(mask, nx, nz, kx, kz);
+        if (c < 4) {
+          psi[kx + sx * kz] = Number.NaN; // a wall corner, set below
+          if (c > 0) {
+            wallSum += v;
+            wallCount++;
+          }
+          continue;
+        }
       }
+      psi[kx + sx * kz] = v;
     }
-    psiWall = c > 0 ? s / c : 0;
   }
-  const psi = (kx: number, kz: number): number => (wall(kx, kz) ? psiWall : psiTrue(kx, kz));
+  if (mask !== null) {
+    const psiWall = wallCount > 0 ? wallSum / wallCount : 0;
+    for (let k = 0; k < nc; k++) if (Number.isNaN(psi[k])) psi[k] = psiWall;
+  }
   for (let iz = 0; iz < nz; iz++) {
     for (let ix = 0; ix < nx; ix++) {
       const i = ix + nx * iz;
-      const p11 = psi(ix + 1, iz + 1);
+      const p11 = psi[ix + 1 + sx * (iz + 1)];
       // +x face: x = (ix+1)d, from corner (ix+1, iz) to (ix+1, iz+1)
-      uFace[i] = (p11 - psi(ix + 1, iz)) / d;
+      uFace[i] = (p11 - psi[ix + 1 + sx * iz]) / d;
       // +z face: z = (iz+1)d, from corner (ix, iz+1) to (ix+1, iz+1)
-      wFace[i] = -(p11 - psi(ix, iz + 1)) / d;
+      wFace[i] = -(p11 - psi[ix + sx * (iz + 1)]) / d;
     }
   }
 }
