@@ -91,11 +91,7 @@ export class Speciator {
     const maxIt = opts.maxIterations ?? 200;
     this.iterations = 0;
     this.singular = false;
-    let ok = this.newton(maxIt);
-    for (let round = 0; ok && round < 3 * this.nCand + 4; round++) {
-      if (!this.updateActiveSet()) break;
-      ok = this.newton(maxIt);
-    }
+    const ok = this.solveIonicStrength(maxIt);
     this.write(out, V, ok);
     const t = opts.temperature_C ?? 25;
     if (ok && t !== 25) {
@@ -103,6 +99,44 @@ export class Speciator {
       out.message = `solved at 25 °C; ${t} °C is not implemented`;
     }
     return out;
+  }
+
+  /**
+   * Outer loop on the ionic strength: solve at fixed γ(I), recompute I from the
+   * species, and find the fixed point I = I(species) by a safeguarded secant
+   * (bisection inside a bracket once the sign of the update has changed).
+   */
+  private solveIonicStrength(maxIt: number): boolean {
+    let prevI = 0;
+    let prevG = 0;
+    let lo = 0;
+    let hi = Number.POSITIVE_INFINITY;
+    for (let outer = 0; outer < 60; outer++) {
+      daviesLnGamma(this.I, this.lngZ2);
+      this.solidBan.fill(0);
+      if (!this.solveFixedGamma(maxIt)) return false;
+      const I = this.I;
+      const g = this.ionicStrength() - I;
+      if (Math.abs(g) <= 1e-9 * I + 1e-15) return true;
+      if (g > 0) lo = Math.max(lo, I);
+      else hi = Math.min(hi, I);
+      let next = outer === 0 || g === prevG ? I + g : I - (g * (I - prevI)) / (g - prevG);
+      if (!(next > lo && next < hi)) next = Number.isFinite(hi) ? 0.5 * (lo + hi) : Math.max(lo, I + g);
+      prevI = I;
+      prevG = g;
+      this.I = next;
+    }
+    return false;
+  }
+
+  /** Newton plus the solids' active set, at fixed activity coefficients. */
+  private solveFixedGamma(maxIt: number): boolean {
+    let ok = this.newton(maxIt);
+    for (let round = 0; ok && round < 3 * this.nCand + 4; round++) {
+      if (!this.updateActiveSet()) break;
+      ok = this.newton(maxIt);
+    }
+    return ok;
   }
 
   private setup(solution: Solution, warm: Speciation | null): boolean {
@@ -266,15 +300,9 @@ export class Speciator {
     const dim = m + this.nAct;
     for (let it = 0; it < maxIt; it++) {
       this.iterations++;
-      daviesLnGamma(this.I, this.lngZ2);
-      this.species(x);
-      const Inew = this.ionicStrength();
-      const dI = Math.abs(Inew - this.I);
-      this.I = Inew;
-      daviesLnGamma(this.I, this.lngZ2);
       this.species(x);
       const merit = this.residual(x, p);
-      if (this.isConverged() && dI <= 1e-8 * (Inew + 1e-12)) return true;
+      if (this.isConverged()) return true;
       this.jacobian(dim);
       // compact rhs into the solve vector order [comps..., solids...]
       const b = this.rhsPacked;
