@@ -1,9 +1,11 @@
 // Where the colours are inside one container (MODEL.md §3): the surface lattice under the
 // free surface and the interior plane through the axis, kept in step with the container's
-// liquid. Weights are in mL of liquid (ΣP = volume in mL on each lattice), colour masses in
-// optical density·mL (dye.ts). Inflow injects at the entry point; outflow extracts where the liquid leaves
-// and reports the colour it carried, which is what the container's colour tracers lose — so
-// the container's colour amounts equal the surface lattice's ΣQ (×1e-6 m³/mL) at all times.
+// liquid. The two lattices share the liquid half and half: weights are in mL, so ΣP over
+// both = the volume in mL, and colour masses are optical density·mL (dye.ts). The plane's
+// coupling to the surface moves colour between them and conserves the sum. Inflow injects at
+// the entry point; outflow extracts where the liquid leaves and reports the colour it
+// carried, which is what the container's colour tracers lose — so the container's colour
+// amounts equal ΣQ over both lattices (×1e-6 m³/mL) at all times.
 
 import { InteriorPlane } from './colour/interior-plane';
 import { SurfaceLattice, VISUAL_DIFFUSIVITY } from './colour/surface-lattice';
@@ -54,7 +56,8 @@ export class ContainerMixing {
     this.fillUniform(mL, colour);
   }
 
-  private fillUniform(mL: number, colour: ArrayLike<number>): void {
+  private fillUniform(total_mL: number, colour: ArrayLike<number>): void {
+    const mL = total_mL / 2;
     const s = this.surface;
     s.fill(s.activeCount > 0 ? mL / (s.activeCount * s.layers) : 0, colour);
     if (s.activeCount === 0 && mL > 0) s.scaleTo(mL);
@@ -87,32 +90,32 @@ export class ContainerMixing {
 
   /** Liquid of colour c (dye optical densities) and volume (m³) arriving at local (x, z) at the surface. */
   inject(x: number, z: number, level: number, volume_m3: number, c: ArrayLike<number>): void {
-    const mL = volume_m3 * ML;
+    const mL = (volume_m3 * ML) / 2;
     if (!(mL > 0)) return;
     const [ix, iz] = this.cellOf(x, z);
     const a = this.surface.inject(ix, iz, 0, mL, c);
     const b = this.plane.inject(x, Math.max(0, level - this.plane.rowHeight * 0.5), mL, c);
-    this.injectedP += a;
-    void b;
-    for (let k = 0; k < COLOUR_CHANNELS; k++) this.injected[k] += a * c[k];
+    this.injectedP += a + b;
+    for (let k = 0; k < COLOUR_CHANNELS; k++) this.injected[k] += (a + b) * c[k];
   }
 
   /**
    * Liquid leaving at local (x, z) (the lip): removes it from both lattices and writes the
-   * colour mass it carried (optical density·m³, from the surface lattice) into outAmount.
+   * colour mass it carried (optical density·m³, over both lattices) into outAmount.
    */
   extract(x: number, z: number, level: number, volume_m3: number, outAmount: Float64Array): void {
-    const mL = volume_m3 * ML;
+    outAmount.fill(0);
+    const mL = (volume_m3 * ML) / 2;
     if (!(mL > 0)) return;
     const [ix, iz] = this.cellOf(x, z);
-    const got = this.surface.extract(ix, iz, mL, this.tmp);
-    this.extractedP += got;
+    const a = this.surface.extract(ix, iz, mL, this.tmp);
+    const b = this.plane.extract(x, level, mL, _scratch);
+    this.extractedP += a + b;
     for (let k = 0; k < COLOUR_CHANNELS; k++) {
-      const q = got * this.tmp[k];
+      const q = a * this.tmp[k] + b * _scratch[k];
       this.extracted[k] += q;
       outAmount[k] = q / ML;
     }
-    this.plane.extract(x, level, mL, _scratch);
   }
 
   /** Diffusion (faster while stirring), surface–plane coupling. */
@@ -123,18 +126,20 @@ export class ContainerMixing {
     this.plane.couple(this.surface, this.half, this.half, PLANE_COUPLING_RATE * boost, dt);
   }
 
-  /** Keeps ΣP = volume (mL) on both lattices after level changes; colours unchanged. */
-  rescale(volume_m3: number): void {
-    const mL = volume_m3 * ML;
-    if (mL > 0) {
-      this.surface.scaleTo(mL);
-      this.plane.scaleTo(mL);
-    }
+  /** ΣP over both lattices, mL (= the volume) */
+  totalP(): number {
+    return this.surface.totalP() + this.plane.totalP();
   }
 
-  /** Mean colour of the liquid (surface lattice, the one the container's tracers follow). */
+  /** ΣQ_k over both lattices, optical density·mL */
+  totalQ(k: number): number {
+    return this.surface.totalQ(k) + this.plane.totalQ(k);
+  }
+
+  /** Mean colour of the liquid (optical densities) over both lattices. */
   meanColour(out: Float64Array | number[]): void {
-    this.surface.meanColour(out);
+    const p = this.totalP();
+    for (let k = 0; k < COLOUR_CHANNELS; k++) out[k] = p > 0 ? this.totalQ(k) / p : 0;
   }
 
   /** 0..1: how evenly mixed the colour is, over the surface lattice and the interior plane. */

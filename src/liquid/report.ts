@@ -15,8 +15,8 @@ export interface ContainerReport {
   /** 0..1: one minus the normalised spread of colour over the lattices */
   mixedness: number;
   vortex: { direction: 'cw' | 'ccw' | null; omega: number; a_mm: number; dip_mm: number };
-  /** the conserved sums of the surface lattice and the interior plane (weights in mL, colour masses in optical density·mL, see dye.ts) */
-  color_mass: { surface_P: number; surface_Q: number[]; plane_P: number; plane_Q: number[]; injected_P: number; injected_Q: number[]; extracted_P: number; extracted_Q: number[] };
+  /** the conserved sums over both lattices (P, Q), and of the surface lattice and the interior plane apart (weights in mL, colour masses in optical density·mL, see dye.ts) */
+  color_mass: { P: number; Q: number[]; surface_P: number; surface_Q: number[]; plane_P: number; plane_Q: number[]; injected_P: number; injected_Q: number[]; extracted_P: number; extracted_Q: number[] };
   [extra: string]: unknown;
 }
 
@@ -59,6 +59,8 @@ export function worldReport(world: LiquidWorld): WorldReport {
       mixedness: c.volume > 0 ? m.mixedness() : 1,
       vortex: c.stirring.report(),
       color_mass: {
+        P: m.totalP(),
+        Q: [0, 1, 2].map((k) => m.totalQ(k)),
         surface_P: m.surface.totalP(),
         surface_Q: [0, 1, 2].map((k) => m.surface.totalQ(k)),
         plane_P: m.plane.totalP(),
