@@ -1,7 +1,7 @@
 // The solver always converges or says why, and never returns NaN.
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { STOCK_IDS, SYSTEM, Solution, Speciation, makeStock, solutionColour, speciate } from '../../src/chem';
+import { STOCK_IDS, SYSTEM, Solution, type Speciation, makeStock, solutionColour, speciate } from '../../src/chem';
 
 function allFinite(r: Speciation): boolean {
   const arrays = [r.species_M, r.solids_mol, r.solids_mg, r.saturationIndex, r.lnFree];
