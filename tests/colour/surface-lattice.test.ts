@@ -188,6 +188,34 @@ describe('advection', () => {
   });
 });
 
+describe('advection, reused fields', () => {
+  it('a face field computed for Ω = 1 and scaled by Ω gives the same swirl as one computed for Ω', () => {
+    const n = 16;
+    const d = 0.002;
+    const R = (n * d) / 2;
+    const make = (): SurfaceLattice => {
+      const l = new SurfaceLattice({ nx: n, nz: n, cell: d, layers: 2, channels: 3, mask: discMask(n, d, R) });
+      l.fill(1, WHITE);
+      l.inject(13, 8, 0, 6, RED);
+      return l;
+    };
+    const a = make();
+    const b = make();
+    const u1 = new Float64Array(n * n);
+    const w1 = new Float64Array(n * n);
+    const u = new Float64Array(n * n);
+    const w = new Float64Array(n * n);
+    fillRankineFaceVelocity(a.mask, n, n, d, R, R, 1, 0.008, u1, w1);
+    fillRankineFaceVelocity(a.mask, n, n, d, R, R, -4, 0.008, u, w);
+    for (let s = 0; s < 30; s++) {
+      a.advectFaces(u1, w1, 1 / 90, -4);
+      b.advectFaces(u, w, 1 / 90);
+    }
+    for (let j = 0; j < a.n3; j++) expect(a.weights[j]).toBeCloseTo(b.weights[j], 12);
+    expect(a.lastAdvectSubsteps).toBe(b.lastAdvectSubsteps);
+  });
+});
+
 describe('sources, sinks and remasking', () => {
   it('extract takes the colour of where the liquid leaves and removes exactly that', () => {
     const l = disc();

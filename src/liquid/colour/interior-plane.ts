@@ -91,11 +91,16 @@ export class InteriorPlane {
     }
   }
 
-  /** the cell under (offset_m, height_m): [column, row], clamped */
-  private cellOf(offset: number, height: number): [number, number] {
-    const c = Math.floor((finite0(offset) + this.radius) / this.cellWidth);
-    const r = Math.floor(finite0(height) / this.rowHeight);
-    return [Math.min(this.columns - 1, Math.max(0, c)), Math.min(this.rows - 1, Math.max(0, r))];
+  /** the column under a horizontal offset from the axis (m), clamped */
+  columnAt(offset_m: number): number {
+    const c = Math.floor((finite0(offset_m) + this.radius) / this.cellWidth);
+    return Math.min(this.columns - 1, Math.max(0, c));
+  }
+
+  /** the row under a height above the bottom (m), clamped to the liquid */
+  rowAt(height_m: number): number {
+    const r = Math.floor(finite0(height_m) / this.rowHeight);
+    return Math.min(this.rows - 1, Math.max(0, r));
   }
 
   step(dt: number, D: number): void {
@@ -108,14 +113,12 @@ export class InteriorPlane {
 
   /** weight dP of colour c enters at (offset from the axis, height above the bottom), m */
   inject(offset_m: number, height_m: number, dP: number, c: ArrayLike<number>): number {
-    const [col, row] = this.cellOf(offset_m, height_m);
-    return this.lattice.inject(col, row, 0, dP, c);
+    return this.lattice.inject(this.columnAt(offset_m), this.rowAt(height_m), 0, dP, c);
   }
 
   /** weight dP leaves at (offset, height); its colour goes to out. Returns the weight removed. */
   extract(offset_m: number, height_m: number, dP: number, out: Float64Array | number[]): number {
-    const [col, row] = this.cellOf(offset_m, height_m);
-    return this.lattice.extract(col, row, dP, out);
+    return this.lattice.extract(this.columnAt(offset_m), this.rowAt(height_m), dP, out);
   }
 
   /** What the side face shows at horizontal offset offset_m from the axis and height height_m:

@@ -26,7 +26,8 @@ export function applyRodWake(
   rodRadius: number,
   dt: number,
 ): number {
-  if (![rodX, rodZ, vx, vz, dt, d].every(Number.isFinite) || !(dt > 0) || !(d > 0)) return 0;
+  if (!(Number.isFinite(rodX) && Number.isFinite(rodZ) && Number.isFinite(vx) && Number.isFinite(vz))) return 0;
+  if (!(dt > 0 && Number.isFinite(dt) && d > 0 && Number.isFinite(d))) return 0;
   const speed = Math.hypot(vx, vz);
   if (!(speed > 0)) return 0;
   const s = Math.min(speed, WAKE_MAX_SPEED) / speed;
