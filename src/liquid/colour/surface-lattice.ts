@@ -419,6 +419,20 @@ export class SurfaceLattice {
     for (let k = 0; k < this.channels; k++) out[k] = this.clampToPalette(k, this.q[k * this.n3 + j] / pj);
   }
 
+  /** Writes the top layer's colour of every cell, K values per cell interleaved (out[K·i + k],
+   * i = ix + nx·iz), for a view texture; closed or empty cells show the mean colour. */
+  writeTopColours(out: Float32Array | Float64Array): void {
+    const K = this.channels;
+    const mean = this.meanScratch;
+    this.meanColour(mean);
+    const { p, q, n3, mask } = this;
+    for (let i = 0; i < this.n2; i++) {
+      const pi = p[i];
+      if (mask[i] && pi > 1e-300) for (let k = 0; k < K; k++) out[K * i + k] = this.clampToPalette(k, q[k * n3 + i] / pi);
+      else for (let k = 0; k < K; k++) out[K * i + k] = mean[k];
+    }
+  }
+
   /** ΣP, including anything held while no cell was active */
   totalP(): number {
     return this.latticeP() + this.reserveP;
