@@ -3,7 +3,7 @@
 import { describe, expect, it } from 'vitest';
 import { coarsenMask } from '../../src/liquid/colour/lattice-tables';
 import { SurfaceLattice } from '../../src/liquid/colour/surface-lattice';
-import { fillRankineFaceVelocity } from '../../src/liquid/vortex/rankine';
+import { fillRankineFaceVelocity, rankineVelocity } from '../../src/liquid/vortex/rankine';
 import { discMask, relErr } from './helpers';
 
 const RED = [1, 0, 0];
@@ -124,23 +124,37 @@ describe('diffusion', () => {
 });
 
 describe('advection', () => {
-  it('turns a colour blob counter-clockwise seen from above (+x toward −z) and conserves ΣP, ΣQ', () => {
-    const n = 32;
-    const d = 0.002;
-    const R = (n * d) / 2;
-    const l = new SurfaceLattice({ nx: n, nz: n, cell: d, layers: 2, channels: 3, mask: discMask(n, d, R) });
-    l.fill(1, WHITE);
-    // a red blob on the +x side of the axis
-    for (let iz = 14; iz <= 17; iz++) for (let ix = 24; ix <= 27; ix++) for (let layer = 0; layer < 2; layer++) l.inject(ix, iz, layer, 4, RED);
-    const before = sums(l);
-    const u = new Float64Array(n * n);
-    const w = new Float64Array(n * n);
-    const Omega = 2; // rad/s, solid body (a > R)
-    fillRankineFaceVelocity(l.mask, n, n, d, R, R, Omega, 2 * R, u, w);
-    const quarter = Math.PI / 2 / Omega;
-    for (let t = 0; t < quarter - 1e-9; t += 1 / 90) l.advect(u, w, Math.min(1 / 90, quarter - t)); // cell-centre path
-    // the red excess's centroid (green channel deficit marks red)
-    const excess = (): [number, number] => {
+  for (const path of ['faces', 'cell-centred'] as const) {
+    it(`turns a colour blob counter-clockwise seen from above (+x toward −z) and conserves ΣP, ΣQ (${path} velocities)`, () => {
+      const n = 32;
+      const d = 0.002;
+      const R = (n * d) / 2;
+      const l = new SurfaceLattice({ nx: n, nz: n, cell: d, layers: 2, channels: 3, mask: discMask(n, d, R) });
+      l.fill(1, WHITE);
+      // a red blob on the +x side of the axis
+      for (let iz = 14; iz <= 17; iz++) for (let ix = 24; ix <= 27; ix++) for (let layer = 0; layer < 2; layer++) l.inject(ix, iz, layer, 4, RED);
+      const before = sums(l);
+      const u = new Float64Array(n * n);
+      const w = new Float64Array(n * n);
+      const Omega = 2; // rad/s, solid body (a > R)
+      if (path === 'faces') fillRankineFaceVelocity(l.mask, n, n, d, R, R, Omega, 2 * R, u, w);
+      else {
+        const v = [0, 0];
+        for (let iz = 0; iz < n; iz++) {
+          for (let ix = 0; ix < n; ix++) {
+            rankineVelocity((ix + 0.5) * d - R, (iz + 0.5) * d - R, Omega, 2 * R, v);
+            u[ix + n * iz] = v[0];
+            w[ix + n * iz] = v[1];
+          }
+        }
+      }
+      const quarter = Math.PI / 2 / Omega;
+      for (let t = 0; t < quarter - 1e-9; t += 1 / 90) {
+        const dt = Math.min(1 / 90, quarter - t);
+        if (path === 'faces') l.advectFaces(u, w, dt);
+        else l.advect(u, w, dt);
+      }
+      // the red excess's centroid (green channel deficit marks red)
       let sx = 0;
       let sz = 0;
       let sm = 0;
@@ -155,14 +169,13 @@ describe('advection', () => {
           sm += m;
         }
       }
-      return [sx / sm, sz / sm];
-    };
-    const [x, z] = excess();
-    expect(Math.atan2(-z, x)).toBeGreaterThan(Math.PI / 2 - 0.35);
-    expect(Math.atan2(-z, x)).toBeLessThan(Math.PI / 2 + 0.35);
-    const after = sums(l);
-    for (let k = 0; k < 4; k++) expect(relErr(after[k], before[k])).toBeLessThan(1e-12);
-  });
+      const angle = Math.atan2(-sz / sm, sx / sm);
+      expect(angle).toBeGreaterThan(Math.PI / 2 - 0.35);
+      expect(angle).toBeLessThan(Math.PI / 2 + 0.35);
+      const after = sums(l);
+      for (let k = 0; k < 4; k++) expect(relErr(after[k], before[k])).toBeLessThan(1e-12);
+    });
+  }
 
   it('with face velocities from the stream function, a uniform weight stays uniform', () => {
     const n = 24;
