@@ -315,14 +315,21 @@ export class Speciator {
       let maxDx = 0;
       for (let a = 0; a < m; a++) maxDx = Math.max(maxDx, Math.abs(b[a]));
       let lambda = maxDx > MAX_STEP ? MAX_STEP / maxDx : 1;
-      for (let tries = 0; tries < 12; tries++, lambda *= 0.5) {
+      let descended = false;
+      for (let tries = 0; tries < 8 && !descended; tries++, lambda *= 0.5) {
         for (let a = 0; a < m; a++) xTry[this.comps[a]] = x[this.comps[a]] + lambda * b[a];
         for (let q = 0; q < this.nAct; q++) {
           const s = this.active[q];
           pTry[s] = p[s] + lambda * b[m + q] * this.pScale[s];
         }
         this.species(xTry);
-        if (this.residual(xTry, pTry) <= (1 - 1e-4 * lambda) * merit) break;
+        descended = this.residual(xTry, pTry) <= (1 - 1e-4 * lambda) * merit;
+      }
+      if (!descended) {
+        // Newton direction useless here (far from the answer, clamped species): fall back
+        // on a few positive-continued-fraction sweeps, which always move toward balance.
+        this.pcf(3);
+        continue;
       }
       for (let a = 0; a < m; a++) x[this.comps[a]] = xTry[this.comps[a]];
       for (let q = 0; q < this.nAct; q++) p[this.active[q]] = pTry[this.active[q]];
