@@ -11,8 +11,8 @@
 //   λx = DΔt/d², λz = DΔt/d_z² (d_z = d on the surface grid; the interior plane uses its row
 //   height), λy = DΔt/h².
 // Chosen stability rule: sub-steps so that 2·(λx + λy + λz) ≤ 0.8, i.e. 0.8 of the FTCS limit;
-// with h = d this is λ ≤ 0.133, the "about 0.13" of MODEL.md, and the checkerboard mode decays
-// by |1 − 4Σλ| ≥ 0.2 per sub-step instead of standing still.
+// with h = d this is λ ≤ 0.133, the "about 0.13" of MODEL.md. The checkerboard mode is multiplied
+// by 1 − 4Σλ per sub-step: −0.6 at this bound (it decays), −1 at the limit (it would never decay).
 // Advection (advectFaces/advect) is donor-cell, flux form, in m/s through cell faces, with
 // sub-steps so that (max|u|/d + max|w|/d_z)·Δt ≤ 0.5: every cell sends out at most its content, so
 // P, Q stay ≥ 0 and ΣP, ΣQ are conserved to floating point.
