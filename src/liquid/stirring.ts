@@ -44,6 +44,9 @@ export class ContainerStirring {
   private prevX = Number.NaN;
   private prevZ = Number.NaN;
   private active = false;
+  private fieldA = Number.NaN;
+  private fieldCells = -1;
+  private fieldRadius = -1;
 
   constructor(
     private readonly grid: Heightfield,
@@ -123,8 +126,14 @@ export class ContainerStirring {
     const extra = g.extra;
     for (let i = 0; i < extra.length; i++) extra[i] = this.dip[i] + this.spiralField[i];
     if (lattice) {
-      fillRankineFaceVelocity(g.mask, g.nx, g.nz, g.cell, this.half, this.half, 0.5 * omega, a, this.uFace, this.wFace);
-      lattice.advectFaces(this.uFace, this.wFace, dt);
+      // The face field is linear in Ω: build it for Ω = 1 when a or the mask changes, then scale.
+      if (a !== this.fieldA || g.activeCount !== this.fieldCells || g.radius !== this.fieldRadius) {
+        fillRankineFaceVelocity(g.mask, g.nx, g.nz, g.cell, this.half, this.half, 1, a, this.uFace, this.wFace);
+        this.fieldA = a;
+        this.fieldCells = g.activeCount;
+        this.fieldRadius = g.radius;
+      }
+      lattice.advectFaces(this.uFace, this.wFace, dt, 0.5 * omega);
     }
     g.wake();
     this.active = spinning;
