@@ -82,10 +82,15 @@ export const SPECIES: readonly SpeciesData[] = [
   s('Cu(OH)3-', { 'Cu+2': 1, 'H+': -3 }, -26.879, 'minteq.v4 [NIST46.3]'),
   s('Cu(OH)4-2', { 'Cu+2': 1, 'H+': -4 }, -39.98, 'minteq.v4 [NIST46.3]'),
   s('Cu2(OH)2+2', { 'Cu+2': 2, 'H+': -2 }, -10.594, 'minteq.v4 [NIST46.3]'),
-  s('CuNH3+2', { 'Cu+2': 1, NH3: 1 }, 4.01, 'minteq.v4 (-5.234 from NH4+) [NIST46.4]'),
-  s('Cu(NH3)2+2', { 'Cu+2': 1, NH3: 2 }, 7.47, 'NIST46 log β2 (Harris App. I)'),
-  s('Cu(NH3)3+2', { 'Cu+2': 1, NH3: 3 }, 10.27, 'NIST46 log β3 (Harris App. I)'),
-  s('Cu(NH3)4+2', { 'Cu+2': 1, NH3: 4 }, 11.75, 'NIST46 log β4 (Harris App. I)'),
+  // Copper ammines: Bjerrum's stepwise set (log K 4.31, 3.67, 3.04, 2.30; 2 M NH4NO3,
+  // 30 °C; J. Bjerrum 1941, as tabulated in Cotton & Wilkinson), β4 = 10^13.32, close to
+  // the textbook Kf 1.1e13. NIST 46's I→0 set (4.04/7.47/10.27/11.75) and minteq.v4's
+  // β1 4.01 would leave Cu(OH)2 undissolved in 1 M ammonia, against the classic
+  // observation that excess ammonia gives a clear deep-blue solution.
+  s('CuNH3+2', { 'Cu+2': 1, NH3: 1 }, 4.31, 'Bjerrum 1941 log β1 (minteq.v4: 4.01)'),
+  s('Cu(NH3)2+2', { 'Cu+2': 1, NH3: 2 }, 7.98, 'Bjerrum 1941 log β2 (NIST46 I→0: 7.47)'),
+  s('Cu(NH3)3+2', { 'Cu+2': 1, NH3: 3 }, 11.02, 'Bjerrum 1941 log β3 (NIST46 I→0: 10.27)'),
+  s('Cu(NH3)4+2', { 'Cu+2': 1, NH3: 4 }, 13.32, 'Bjerrum 1941 log β4 (NIST46 I→0: 11.75)'),
   s('CuCl+', { 'Cu+2': 1, 'Cl-': 1 }, 0.2, 'minteq.v4 [NIST46.3]'),
   s('CuSO4', { 'Cu+2': 1, 'SO4-2': 1 }, 2.36, 'minteq.v4 [NIST46.3]'),
   s('CuCO3', { 'Cu+2': 1, 'CO3-2': 1 }, 6.77, 'minteq.v4 [NIST46.4]'),
