@@ -1,14 +1,19 @@
 // Runs an experiment headless: builds the LiquidWorld from a normalised Experiment, and at
 // every fixed step writes each object's pose from its compiled track (the same path the
 // interaction layer takes in the browser), fires timed events (drops, the faucet), then steps
-// the world. The same file gives the same bits every time. Units: SI inside.
+// the world and its chemistry. Every liquid is a mix of primary solutions (primaries.ts: each
+// container's initial contents, each dropper's solution, the faucet's water), carried as
+// tracers 3 + j = volume of primary j; see docs/chemistry-in-the-liquid.md. The same file gives
+// the same bits every time. Units: SI inside.
 
 import { compileExperiment, type CompiledExperiment, type Experiment, type TimedEvent } from '../experiment/index';
+import { linearToHex } from '../liquid/math/srgb';
 import { Quat } from '../liquid/math/quat';
-import { hexToDye } from '../liquid/dye';
 import { Vec3 } from '../liquid/math/vec3';
 import { worldReport, type WorldReport } from '../liquid/report';
 import { LiquidWorld } from '../liquid/world';
+import { LabChemistry } from './lab-chemistry';
+import { PrimaryTable } from './primaries';
 
 export interface RunOptions {
   /** fixed step, s */
@@ -19,7 +24,7 @@ export interface RunOptions {
 
 /** Where the experiment's tap stands (a headless bench has one), m. */
 export const DEFAULT_FAUCET_POSITION: readonly [number, number, number] = [-0.3, 0.35, 0.2];
-/** The colour of water with no colour given (a faint blue tint of clear water), sRGB. */
+/** The colour of tap water as drawn when a file gives none (kept for callers; chemistry now gives water's colour: clear). */
 export const WATER_COLOR = '#e8f1fa';
 
 const _p = new Vec3();
@@ -29,29 +34,40 @@ const _zero = new Vec3();
 export class ExperimentRun {
   readonly world: LiquidWorld;
   readonly compiled: CompiledExperiment;
+  readonly primaries = new PrimaryTable();
+  readonly chemistry: LabChemistry;
   private nextEvent = 0;
-  private readonly dropperConc = new Map<string, number[]>();
+  /** per dropper: tracer concentrations of its drops (per m³) */
+  private readonly dropperConc = new Map<string, Float64Array>();
+  /** primary index of each dropper, container (−1: empty) and the faucet */
+  readonly primaryOf = new Map<string, number>();
 
   constructor(
     readonly experiment: Experiment,
     opts: RunOptions = {},
   ) {
-    this.world = new LiquidWorld({ dt: opts.dt, particleCapacity: opts.particleCapacity ?? 40000, gridN: opts.gridN });
     this.compiled = compileExperiment(experiment);
+    const table = this.primaries;
+    for (const c of experiment.containers) this.primaryOf.set(c.id, table.add(c.id, c.contents.parts, c.contents.color));
+    for (const d of experiment.droppers) this.primaryOf.set(d.id, table.add(d.id, [{ solution: d.solution, concM: d.concM, volume: 1e-6 }], d.color));
+    const hasFaucet = experiment.actions.some((a) => a.kind === 'faucet');
+    const faucet = hasFaucet ? table.add('faucet', [{ solution: 'water', concM: null, volume: 1e-6 }], null) : -1;
+    const K = table.tracers;
+    this.world = new LiquidWorld({ dt: opts.dt, particleCapacity: opts.particleCapacity ?? 40000, gridN: opts.gridN, tracers: K, latticeChannels: K });
     for (const c of experiment.containers) {
-      const colour = hexToDye(c.contents.color ?? WATER_COLOR);
       this.world.addContainer({
         id: c.id,
         shape: c.shape,
         position: c.pose.position,
         orientation: c.pose.quaternion,
         volume_m3: c.contents.volume,
-        tracer: colour,
+        tracer: table.tracerConc(this.primaryOf.get(c.id) ?? -1),
       });
     }
     for (const r of experiment.rods) this.world.addRod({ id: r.id, position: r.pose.position, orientation: r.pose.quaternion, radius: r.radius, length: r.length });
-    for (const d of experiment.droppers) this.dropperConc.set(d.id, hexToDye(d.color ?? WATER_COLOR));
-    this.world.addFaucet({ id: 'faucet', position: new Vec3(...DEFAULT_FAUCET_POSITION), flow: 0, tracer: hexToDye(WATER_COLOR), on: false });
+    for (const d of experiment.droppers) this.dropperConc.set(d.id, table.tracerConc(this.primaryOf.get(d.id) ?? -1));
+    this.world.addFaucet({ id: 'faucet', position: new Vec3(...DEFAULT_FAUCET_POSITION), flow: 0, tracer: table.tracerConc(faucet), on: false });
+    this.chemistry = new LabChemistry(this.world, table);
   }
 
   get time(): number {
@@ -62,7 +78,7 @@ export class ExperimentRun {
     return this.compiled.untilS;
   }
 
-  /** Poses from the tracks, due events, then one world step. */
+  /** Poses from the tracks, due events, then one world step and the chemistry after it. */
   step(): void {
     const w = this.world;
     const t = w.time + w.dt;
@@ -74,6 +90,7 @@ export class ExperimentRun {
     const ev = this.compiled.events;
     while (this.nextEvent < ev.length && ev[this.nextEvent].t <= t) this.fire(ev[this.nextEvent++]);
     w.step();
+    this.chemistry.step(w.dt);
   }
 
   /** Steps until simulated time reaches `t` seconds. */
@@ -84,13 +101,24 @@ export class ExperimentRun {
 
   private fire(e: TimedEvent): void {
     if (e.kind === 'drop') {
-      this.world.emit(e.position, _zero, e.volume, this.dropperConc.get(e.dropper) ?? [1, 1, 1]);
+      const conc = this.dropperConc.get(e.dropper);
+      if (conc) this.world.emit(e.position, _zero, e.volume, conc);
     } else if (e.kind === 'faucet') {
       this.world.setFaucet('faucet', e.on, e.flow);
     }
   }
 
+  /** The world's report plus, per container, issue 5's chemistry: pH, species_mol_L, solids_mg, ionic_strength, color, turbidity. */
   report(): WorldReport {
-    return worldReport(this.world);
+    this.chemistry.sync();
+    const r = worldReport(this.world);
+    for (const cc of this.chemistry.containers) {
+      const rep = r.containers[cc.container.id];
+      const chem = cc.report();
+      const rgb = chem.color_linear as number[];
+      Object.assign(rep, chem, { color: linearToHex(rgb[0], rgb[1], rgb[2]) });
+      delete (rep as Record<string, unknown>).color_linear;
+    }
+    return r;
   }
 }

@@ -28,8 +28,6 @@ export interface ContainerSpec {
 }
 
 const _v = new Vec3();
-const _c = new Float64Array(COLOUR_CHANNELS);
-const _amount = new Float64Array(COLOUR_CHANNELS);
 
 /**
  * Phase speed of the fundamental sloshing mode, m/s: deep-water dispersion
@@ -73,13 +71,17 @@ export class Container {
   /** outflow over the lip in the last step, m³/s, and the weir head, m */
   outflowRate = 0;
   head = 0;
+  /** scratch: a parcel's tracer concentrations and the amounts the lattices gave up, per lattice channel */
+  private readonly cScratch: Float64Array;
+  private readonly amountScratch: Float64Array;
   private cacheUp = new Vec3(Number.NaN, 0, 0);
   private cacheVolume = Number.NaN;
   /** bounding sphere in the world (centre, radius) */
   readonly boundCentre = new Vec3();
   boundRadius = 0;
 
-  constructor(spec: ContainerSpec, tracers: number) {
+  /** `latticeChannels`: how many of the tracers the colour lattices carry (3: the dye only; up to `tracers`) */
+  constructor(spec: ContainerSpec, tracers: number, latticeChannels = COLOUR_CHANNELS) {
     this.id = spec.id;
     this.shape = spec.shape;
     this.kin = new Kinematics(spec.position, spec.orientation);
@@ -90,9 +92,12 @@ export class Container {
     const n = spec.gridN ?? 32;
     this.surface = new Heightfield(n, spec.shape.profile.maxRadius);
     this.updatePlane();
+    const L = Math.max(COLOUR_CHANNELS, Math.min(tracers, latticeChannels | 0));
+    this.cScratch = new Float64Array(L);
+    this.amountScratch = new Float64Array(L);
     const inv = this.volume > 0 ? 1 / this.volume : 0;
-    for (let k = 0; k < COLOUR_CHANNELS; k++) _c[k] = this.tracer[k] * inv;
-    this.mixing = new ContainerMixing(this.surface, spec.shape.profile, this.volume, _c, this.level);
+    for (let k = 0; k < L; k++) this.cScratch[k] = k < tracers ? this.tracer[k] * inv : 0;
+    this.mixing = new ContainerMixing(this.surface, spec.shape.profile, this.volume, this.cScratch, this.level, L);
     this.stirring = new ContainerStirring(this.surface, spec.shape.profile);
   }
 
@@ -160,24 +165,27 @@ export class Container {
     const K = this.tracer.length;
     for (let k = 0; k < K; k++) this.tracer[k] += tracers[offset + k];
     const inv = vol > 0 ? 1 / vol : 0;
-    for (let k = 0; k < COLOUR_CHANNELS; k++) _c[k] = tracers[offset + k] * inv;
-    this.mixing.inject(localX, localZ, this.level, vol, _c);
+    const c = this.cScratch;
+    for (let k = 0; k < c.length; k++) c[k] = tracers[offset + k] * inv;
+    this.mixing.inject(localX, localZ, this.level, vol, c);
     const cell = this.surface.cellAt(localX, localZ);
     this.surface.kick(cell >= 0 ? cell : this.surface.cellAt(0, 0), kick);
     this.surface.wake();
   }
 
   /**
-   * Removes volume v (m³) leaving at local (x, z) into `out` (tracer amounts): the colour
-   * channels carry the colour of where it leaves (the colour lattice), the other tracers
-   * their well-mixed share.
+   * Removes volume v (m³) leaving at local (x, z) into `out` (tracer amounts): the channels the
+   * colour lattices carry (the dye, and the lab's mixing fractions when it asks for them) take
+   * what the lattices hold where it leaves, the other tracers their well-mixed share.
    */
   withdraw(v: number, out: Float64Array, x = 0, z = 0): number {
     const take = Math.max(0, Math.min(v, this.volume));
     const f = this.volume > 0 ? take / this.volume : 0;
-    this.mixing.extract(x, z, this.level, take, _amount);
+    const amount = this.amountScratch;
+    const L = amount.length;
+    this.mixing.extract(x, z, this.level, take, amount);
     for (let k = 0; k < this.tracer.length; k++) {
-      const q = k < COLOUR_CHANNELS ? Math.max(0, Math.min(this.tracer[k], _amount[k])) : this.tracer[k] * f;
+      const q = k < L ? Math.max(0, Math.min(this.tracer[k], amount[k])) : this.tracer[k] * f;
       out[k] += q;
       this.tracer[k] -= q;
     }

@@ -6,13 +6,29 @@
 // the entry point; outflow extracts where the liquid leaves and reports the colour it
 // carried, which is what the container's colour tracers lose — so the container's colour
 // amounts equal ΣQ over both lattices (×1e-6 m³/mL) at all times.
+// The lattices carry `channels` tracer channels: 0..2 the dye (dye.ts) and, when the world is
+// built with more lattice channels, the rest of the container's tracers too (the lab layer uses
+// them for mixing fractions of its primary solutions, docs/chemistry-in-the-liquid.md). What a
+// cell looks like is up to a CellColourer (default: the dye's transmittance); the world stays
+// chemistry-agnostic.
 
 import { InteriorPlane } from './colour/interior-plane';
 import { SurfaceLattice, VISUAL_DIFFUSIVITY } from './colour/surface-lattice';
+import { dyeToLinear } from './dye';
 import type { RadiusProfile } from './geometry/profile';
 import type { Heightfield } from './surface/heightfield';
 
 export const COLOUR_CHANNELS = 3;
+
+/** Turns a cell's tracer concentrations (per m³, `channels` of them) into the colour shown. */
+export interface CellColourer {
+  /** linear RGB (0..1) of liquid with tracer concentrations c, into out[o], out[o+1], out[o+2] */
+  cell(c: Float64Array, out: Float32Array | Float64Array, o: number): void;
+  /** called once before a pass over the cells (surfaceColours, planeColours) */
+  begin?(): void;
+  /** the container's mean displayed colour (linear RGB) into out[0..2] */
+  mean(out: Float32Array | Float64Array | number[]): void;
+}
 /** surface lattice layers (MODEL.md: "a few cells deep") */
 export const SURFACE_LAYERS = 3;
 /** how fast the interior plane's top row and the surface above it equalise, 1/s */
@@ -23,31 +39,44 @@ export class ContainerMixing {
   readonly surface: SurfaceLattice;
   readonly plane: InteriorPlane;
   /** colour mass that entered or left through inject/extract, for the conservation check (optical density·mL) */
-  readonly injected = new Float64Array(COLOUR_CHANNELS);
-  readonly extracted = new Float64Array(COLOUR_CHANNELS);
+  readonly injected: Float64Array;
+  readonly extracted: Float64Array;
+  /** tracer channels on the lattices (≥ COLOUR_CHANNELS) */
+  readonly channels: number;
+  /** what a cell looks like; null: the dye's transmittance (set by the lab layer for chemistry) */
+  colourer: CellColourer | null = null;
   injectedP = 0;
   extractedP = 0;
   private readonly grid: Heightfield;
   private readonly profile: RadiusProfile;
   private readonly half: number;
   private readonly radiusAt: (h: number) => number;
-  private readonly tmp = new Float64Array(COLOUR_CHANNELS);
+  private readonly tmp: Float64Array;
+  private readonly tmp2: Float64Array;
+  private readonly cellC: Float64Array;
   private lastActive = -1;
   private lastRadius = -1;
   private lastLevel = -1;
 
-  constructor(grid: Heightfield, profile: RadiusProfile, volume_m3: number, colour: ArrayLike<number>, level: number) {
+  constructor(grid: Heightfield, profile: RadiusProfile, volume_m3: number, colour: ArrayLike<number>, level: number, channels = COLOUR_CHANNELS) {
+    const K = Math.max(COLOUR_CHANNELS, channels | 0);
+    this.channels = K;
+    this.injected = new Float64Array(K);
+    this.extracted = new Float64Array(K);
+    this.tmp = new Float64Array(K);
+    this.tmp2 = new Float64Array(K);
+    this.cellC = new Float64Array(K);
     this.grid = grid;
     this.profile = profile;
     this.half = (grid.nx * grid.cell) / 2;
     this.radiusAt = (h: number) => profile.radiusAt(h);
-    this.surface = new SurfaceLattice({ nx: grid.nx, nz: grid.nz, cell: grid.cell, layers: SURFACE_LAYERS, channels: COLOUR_CHANNELS, mask: grid.mask });
+    this.surface = new SurfaceLattice({ nx: grid.nx, nz: grid.nz, cell: grid.cell, layers: SURFACE_LAYERS, channels: K, mask: grid.mask });
     this.plane = new InteriorPlane({
       radius: profile.maxRadius,
       columns: grid.nx,
       rowHeight: Math.max(grid.cell, profile.height / 64),
       maxHeight: profile.height,
-      channels: COLOUR_CHANNELS,
+      channels: K,
       level,
       radiusAt: this.radiusAt,
     });
@@ -88,7 +117,7 @@ export class ContainerMixing {
     return _ij;
   }
 
-  /** Liquid of colour c (dye optical densities) and volume (m³) arriving at local (x, z) at the surface. */
+  /** Liquid of tracer concentrations c (per m³: dye optical densities first, `channels` of them) and volume (m³) arriving at local (x, z) at the surface. */
   inject(x: number, z: number, level: number, volume_m3: number, c: ArrayLike<number>): void {
     const mL = (volume_m3 * ML) / 2;
     if (!(mL > 0)) return;
@@ -96,12 +125,12 @@ export class ContainerMixing {
     const a = this.surface.inject(ix, iz, 0, mL, c);
     const b = this.plane.inject(x, Math.max(0, level - this.plane.rowHeight * 0.5), mL, c);
     this.injectedP += a + b;
-    for (let k = 0; k < COLOUR_CHANNELS; k++) this.injected[k] += (a + b) * c[k];
+    for (let k = 0; k < this.channels; k++) this.injected[k] += (a + b) * (c[k] ?? 0);
   }
 
   /**
    * Liquid leaving at local (x, z) (the lip): removes it from both lattices and writes the
-   * colour mass it carried (optical density·m³, over both lattices) into outAmount.
+   * tracer amounts it carried (concentration·m³, over both lattices, `channels` of them) into outAmount.
    */
   extract(x: number, z: number, level: number, volume_m3: number, outAmount: Float64Array): void {
     outAmount.fill(0);
@@ -109,10 +138,10 @@ export class ContainerMixing {
     if (!(mL > 0)) return;
     const [ix, iz] = this.cellOf(x, z);
     const a = this.surface.extract(ix, iz, mL, this.tmp);
-    const b = this.plane.extract(x, level, mL, _scratch);
+    const b = this.plane.extract(x, level, mL, this.tmp2);
     this.extractedP += a + b;
-    for (let k = 0; k < COLOUR_CHANNELS; k++) {
-      const q = a * this.tmp[k] + b * _scratch[k];
+    for (let k = 0; k < this.channels; k++) {
+      const q = a * this.tmp[k] + b * this.tmp2[k];
       this.extracted[k] += q;
       outAmount[k] = q / ML;
     }
@@ -147,10 +176,62 @@ export class ContainerMixing {
     return Math.min(this.surface.mixedness(), this.plane.mixedness());
   }
 
+  /**
+   * The colour shown by the surface lattice's top layer, linear RGB, 3 floats per cell
+   * (out[3·i + k], i = ix + nx·iz, length ≥ 3·nx·nz): the colourer's colour of each active cell;
+   * inactive cells are left as they are. Allocates nothing.
+   */
+  surfaceColours(out: Float32Array): void {
+    const s = this.surface;
+    const c = this.cellC;
+    this.colourer?.begin?.();
+    for (let iz = 0; iz < s.nz; iz++) {
+      for (let ix = 0; ix < s.nx; ix++) {
+        const i = ix + s.nx * iz;
+        if (!s.mask[i]) continue;
+        s.colourAt(ix, iz, c, 0);
+        this.colourOf(c, out, 3 * i);
+      }
+    }
+  }
+
+  /**
+   * The colour shown by the interior plane, linear RGB, 3 floats per cell (out[3·(col + columns·row) + k],
+   * length ≥ 3·columns·maxRows); rows above the liquid repeat the top row, cells outside the glass
+   * show their nearest open cell. Allocates nothing.
+   */
+  planeColours(out: Float32Array): void {
+    const pl = this.plane;
+    const c = this.cellC;
+    const rows = Math.max(1, pl.rows);
+    this.colourer?.begin?.();
+    for (let r = 0; r < pl.maxRows; r++) {
+      const h = (Math.min(r, rows - 1) + 0.5) * pl.rowHeight;
+      for (let col = 0; col < pl.columns; col++) {
+        pl.colourAt(pl.columnOffset(col), h, c);
+        this.colourOf(c, out, 3 * (col + pl.columns * r));
+      }
+    }
+  }
+
+  /** The container's mean displayed colour (linear RGB) into out[0..2]. */
+  meanDisplayColour(out: Float32Array | Float64Array | number[]): void {
+    if (this.colourer) {
+      this.colourer.mean(out);
+      return;
+    }
+    this.meanColour(this.cellC);
+    for (let k = 0; k < COLOUR_CHANNELS; k++) out[k] = dyeToLinear(this.cellC[k]);
+  }
+
+  private colourOf(c: Float64Array, out: Float32Array, o: number): void {
+    if (this.colourer) this.colourer.cell(c, out, o);
+    else for (let k = 0; k < COLOUR_CHANNELS; k++) out[o + k] = dyeToLinear(c[k]);
+  }
+
   get profileHeight(): number {
     return this.profile.height;
   }
 }
 
 const _ij: [number, number] = [0, 0];
-const _scratch = new Float64Array(COLOUR_CHANNELS);

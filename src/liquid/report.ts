@@ -3,6 +3,7 @@
 // lattice, vortex, chemistry), never renamed.
 
 import { dyeToHex } from './dye';
+import { linearToHex } from './math/srgb';
 import type { LiquidWorld } from './world';
 
 export interface ContainerReport {
@@ -44,10 +45,21 @@ export interface WorldReport {
 
 const ML = 1e6;
 
+const _rgb = [0, 0, 0];
+
+/** The colour a container shows: its mixing's colourer (chemistry, when the lab set one), else its dye tracers. */
+function containerHex(c: LiquidWorld['containers'][number]): string {
+  if (c.mixing.colourer) {
+    c.mixing.colourer.mean(_rgb);
+    return linearToHex(_rgb[0], _rgb[1], _rgb[2]);
+  }
+  const inv = c.volume > 0 ? 1 / c.volume : 0;
+  return dyeToHex(c.tracer[0] * inv, c.tracer[1] * inv, c.tracer[2] * inv);
+}
+
 export function worldReport(world: LiquidWorld): WorldReport {
   const containers: Record<string, ContainerReport> = {};
   for (const c of world.containers) {
-    const inv = c.volume > 0 ? 1 / c.volume : 0;
     const m = c.mixing;
     containers[c.id] = {
       volume_mL: c.volume * ML,
@@ -55,7 +67,7 @@ export function worldReport(world: LiquidWorld): WorldReport {
       capacity_mL: c.capacity * ML,
       tilt_deg: (c.tilt() * 180) / Math.PI,
       surface_rms_mm: c.surface.rms() * 1e3,
-      color: dyeToHex(c.tracer[0] * inv, c.tracer[1] * inv, c.tracer[2] * inv),
+      color: containerHex(c),
       mixedness: c.volume > 0 ? m.mixedness() : 1,
       vortex: c.stirring.report(),
       color_mass: {
@@ -66,9 +78,9 @@ export function worldReport(world: LiquidWorld): WorldReport {
         plane_P: m.plane.totalP(),
         plane_Q: [0, 1, 2].map((k) => m.plane.totalQ(k)),
         injected_P: m.injectedP,
-        injected_Q: Array.from(m.injected),
+        injected_Q: Array.from(m.injected.subarray(0, 3)),
         extracted_P: m.extractedP,
-        extracted_Q: Array.from(m.extracted),
+        extracted_Q: Array.from(m.extracted.subarray(0, 3)),
       },
     };
   }

@@ -21,6 +21,9 @@ export interface WorldOptions {
   particleCapacity?: number;
   /** tracer channels carried by the liquid (≥ 3: dye optical densities first, see dye.ts) */
   tracers?: number;
+  /** how many tracer channels the colour lattices carry (default 3: the dye only; up to `tracers`).
+   * The lab layer asks for all of them to carry mixing fractions (docs/chemistry-in-the-liquid.md). */
+  latticeChannels?: number;
   /** volume of one particle, m³ (1/N of MODEL.md); default 0.02 mL */
   particleVolume?: number;
   /** surface grid cells across a container's widest diameter */
@@ -72,6 +75,7 @@ export class LiquidWorld {
   readonly dt: number;
   readonly gravity: number;
   readonly tracers: number;
+  readonly latticeChannels: number;
   readonly particleVolume: number;
   readonly gridN: number;
   readonly particles: ParticlePool;
@@ -101,6 +105,7 @@ export class LiquidWorld {
     this.dt = opts.dt ?? 1 / 120;
     this.gravity = opts.gravity ?? GRAVITY;
     this.tracers = Math.max(3, opts.tracers ?? 3);
+    this.latticeChannels = Math.max(3, Math.min(this.tracers, opts.latticeChannels ?? 3));
     this.particleVolume = opts.particleVolume ?? 2e-8;
     this.gridN = opts.gridN ?? 32;
     this.particles = new ParticlePool(opts.particleCapacity ?? 20000, this.tracers);
@@ -115,7 +120,7 @@ export class LiquidWorld {
 
   addContainer(spec: ContainerSpec): Container {
     if (this.byId.has(spec.id)) throw new Error(`duplicate container id ${JSON.stringify(spec.id)}`);
-    const c = new Container({ gridN: this.gridN, ...spec }, this.tracers);
+    const c = new Container({ gridN: this.gridN, ...spec }, this.tracers, this.latticeChannels);
     this.containers.push(c);
     this.byId.set(c.id, c);
     this.initial += c.volume;

@@ -1,0 +1,288 @@
+// One container's chemistry (docs/chemistry-in-the-liquid.md): its Solution built from the
+// primary-volume tracers (moles = Σ_j V_j·c_j), re-solved by its own Speciator (warm start)
+// when the tracers changed — at most every THROTTLE_STEPS steps, and always on sync() —, its
+// Sediment (suspended vs settled precipitate; stirring resuspends), and, as the container's
+// CellColourer, the colour of every lattice cell from the local mixture: dye transmittance ×
+// the chemistry colour of the cell's mix looked up in a MixtureColourLUT whose first source is
+// the bulk. Allocation-free per step; the LUT is rebuilt (lazily solved) when the bulk moves.
+
+import { MAX_SOURCES, MixtureColourLUT, Sediment, Solution, Speciation, Speciator, SYSTEM, speciationColourInto } from '../chem/index';
+import type { Container } from '../liquid/container';
+import { COLOUR_CHANNELS, type CellColourer } from '../liquid/mixing';
+import type { PrimaryTable } from './primaries';
+
+/** re-solve a changed container at most every this many steps */
+export const THROTTLE_STEPS = 3;
+/** a primary below this volume fraction of the container is taken as absent */
+export const PRESENT_FRACTION = 1e-9;
+/** rebuild the colour table when a bulk fraction moved by more than this since it was built */
+export const LUT_REBUILD_DRIFT = 1e-4;
+/** |ω| (rad/s) above which a stirred container's precipitate is held in suspension */
+export const RESUSPEND_OMEGA = 1;
+/** how fast the memory of recent inflow fades (ranks which primaries get a colour-table axis), s */
+const INFLOW_MEMORY_S = 20;
+
+const NC = SYSTEM.nComp;
+
+export class ContainerChemistry implements CellColourer {
+  readonly speciator = new Speciator();
+  readonly speciation = new Speciation();
+  readonly solution = new Solution(0);
+  readonly sediment = new Sediment();
+  /** optical path for colours: the container's inner diameter, m */
+  readonly pathLength_m: number;
+  /** solves done (for tests and the bench) */
+  solves = 0;
+  lutBuilds = 0;
+  private readonly P: number;
+  private readonly last: Float64Array;
+  private dirty = true;
+  private sinceSolve = THROTTLE_STEPS;
+  private lut: MixtureColourLUT | null = null;
+  /** primaries on the LUT's axes 1.. (−1 unused), and the bulk fractions the LUT was built with */
+  private readonly axes = new Int32Array(MAX_SOURCES - 1).fill(-1);
+  private readonly lutF: Float64Array;
+  private readonly fracNow: Float64Array;
+  private readonly recent: Float64Array;
+  private readonly order: Int32Array;
+  private readonly w = new Float64Array(MAX_SOURCES);
+  private readonly lutOut = new Float64Array(4);
+  /** bulk displayed colour (linear RGB, dye × chemistry × sediment) and its turbidity */
+  private readonly bulk = new Float64Array(3);
+  private bulkTurbidity = 0;
+  private bulkStale = true;
+  /** displayed bulk − the LUT's bulk node (all solids suspended): the settling correction for cells */
+  private readonly delta = new Float64Array(3);
+
+  constructor(
+    readonly container: Container,
+    readonly table: PrimaryTable,
+  ) {
+    this.P = table.size;
+    this.last = new Float64Array(container.tracer.length).fill(Number.NaN);
+    this.lutF = new Float64Array(this.P);
+    this.fracNow = new Float64Array(this.P);
+    this.recent = new Float64Array(this.P);
+    this.order = new Int32Array(this.P);
+    const prof = container.shape.profile;
+    this.pathLength_m = Math.min(0.12, Math.max(0.005, 2 * prof.maxRadius));
+  }
+
+  /** After a world step of dt seconds: note inflow, re-solve if due, settle or resuspend the precipitate. */
+  step(dt: number): void {
+    const c = this.container;
+    const t = c.tracer;
+    const decay = Math.exp(-dt / INFLOW_MEMORY_S);
+    for (let j = 0; j < this.P; j++) this.recent[j] *= decay;
+    for (let k = 0; k < t.length; k++) {
+      if (t[k] !== this.last[k]) {
+        if (k >= COLOUR_CHANNELS && t[k] > this.last[k]) this.recent[k - COLOUR_CHANNELS] += (t[k] - this.last[k]) / Math.max(c.volume, 1e-12);
+        this.dirty = true;
+        this.last[k] = t[k];
+      }
+    }
+    this.sinceSolve++;
+    if (this.dirty && this.sinceSolve >= THROTTLE_STEPS) this.solve();
+    if (Math.abs(c.stirring.detector.omega) > RESUSPEND_OMEGA) this.sediment.stir();
+    this.sediment.update(this.speciation.solids_mol, dt);
+    this.bulkStale = true;
+  }
+
+  /** Re-solves now if the tracers changed since the last solve (before a report). */
+  sync(): void {
+    const t = this.container.tracer;
+    for (let k = 0; k < t.length; k++) if (t[k] !== this.last[k]) this.dirty = true;
+    if (this.dirty) {
+      this.last.set(t);
+      this.solve();
+    }
+    this.bulkStale = true;
+  }
+
+  private solve(): void {
+    const c = this.container;
+    const s = this.solution;
+    s.volume_L = Math.max(0, c.volume * 1e3);
+    this.table.amountsOf(c.tracer, s.amounts_mol);
+    const spec = this.speciation;
+    if (!(s.volume_L > 1e-12)) {
+      spec.setEmpty('empty', 'empty container');
+    } else {
+      const warm = this.solves > 0 && spec.converged && spec.status === 'ok' ? spec : null;
+      this.speciator.solve(s, spec, { warm });
+      if (!spec.converged && warm) this.speciator.solve(s, spec);
+    }
+    this.solves++;
+    this.dirty = false;
+    this.sinceSolve = 0;
+    this.bulkStale = true;
+  }
+
+  /** Displayed bulk colour (linear RGB) into out; returns the turbidity (0..1). */
+  bulkColour(out: Float32Array | Float64Array | number[]): number {
+    if (this.bulkStale) this.refreshBulk();
+    out[0] = this.bulk[0];
+    out[1] = this.bulk[1];
+    out[2] = this.bulk[2];
+    return this.bulkTurbidity;
+  }
+
+  private refreshBulk(): void {
+    const c = this.container;
+    const b = this.bulk;
+    if (c.volume > 1e-15 && this.speciation.volume_L > 0) {
+      this.bulkTurbidity = speciationColourInto(this.speciation, this.pathLength_m, b, this.sediment.suspended_mol);
+      const inv = 1 / c.volume;
+      for (let k = 0; k < COLOUR_CHANNELS; k++) b[k] *= Math.exp(-Math.max(0, c.tracer[k] * inv));
+    } else {
+      b[0] = b[1] = b[2] = 1;
+      this.bulkTurbidity = 0;
+    }
+    this.bulkStale = false;
+  }
+
+  // ---- CellColourer -------------------------------------------------------------------
+
+  mean(out: Float32Array | Float64Array | number[]): void {
+    this.bulkColour(out);
+  }
+
+  /** Called before a pass over the cells: (re)builds the table if the bulk moved, and the settling correction. */
+  begin(): void {
+    const c = this.container;
+    const f = this.fracNow;
+    const inv = c.volume > 0 ? 1 / c.volume : 0;
+    for (let j = 0; j < this.P; j++) f[j] = c.tracer[COLOUR_CHANNELS + j] * inv;
+    if (!this.lutValid()) this.buildLut();
+    const lut = this.lut;
+    if (!lut) return;
+    this.bulkColour(this.delta);
+    const w = this.w;
+    w.fill(0);
+    w[0] = 1;
+    lut.lookup(w, this.lutOut, 0);
+    // the LUT's bulk node has no dye and all solids suspended: correct cells by what the bulk shows instead
+    let dyeT = 0;
+    for (let k = 0; k < 3; k++) {
+      dyeT = Math.exp(-Math.max(0, c.tracer[k] * inv));
+      this.delta[k] = dyeT > 1e-6 ? this.delta[k] / dyeT - this.lutOut[k] : 0;
+    }
+  }
+
+  private lutValid(): boolean {
+    if (!this.lut) return false;
+    const f = this.fracNow;
+    for (let j = 0; j < this.P; j++) {
+      if (Math.abs(f[j] - this.lutF[j]) > LUT_REBUILD_DRIFT) return false;
+      const present = f[j] > PRESENT_FRACTION;
+      if (present !== this.lutF[j] > PRESENT_FRACTION) return false;
+    }
+    return true;
+  }
+
+  /** Axes: the bulk, then up to MAX_SOURCES − 1 present primaries, most recent inflow first (ties: larger share). */
+  private buildLut(): void {
+    const f = this.fracNow;
+    this.lutF.set(f);
+    let n = 0;
+    for (let j = 0; j < this.P; j++) if (f[j] > PRESENT_FRACTION) this.order[n++] = j;
+    const ord = Array.from(this.order.subarray(0, n)); // a rebuild allocates a little; never per step
+    ord.sort((a, b) => this.recent[b] - this.recent[a] || f[b] - f[a] || a - b);
+    this.axes.fill(-1);
+    const sources: Solution[] = [];
+    const bulk = new Solution(1);
+    for (let j = 0; j < this.P; j++) if (f[j] > 0) bulk.add(this.table.list[j].perLitre, f[j]);
+    bulk.volume_L = 1;
+    sources.push(bulk);
+    // a primary that is the whole bulk adds no axis
+    for (let a = 0; a < ord.length && sources.length < MAX_SOURCES; a++) {
+      if (ord.length === 1) break;
+      this.axes[sources.length - 1] = ord[a];
+      sources.push(this.table.list[ord[a]].perLitre);
+    }
+    if (this.lut) this.lut.setSources(sources);
+    else this.lut = new MixtureColourLUT(sources, { pathLength_m: this.pathLength_m });
+    this.lutBuilds++;
+  }
+
+  /**
+   * A cell with tracer concentrations cc (dye densities, then primary fractions f_j): its mix is
+   * written as α·bulk + Σ_j r_j·primary_j with α = min_j f_j/F_j and r_j = f_j − α·F_j ≥ 0 (exact),
+   * residuals of primaries without an axis folded into the bulk weight (the fallback when more than
+   * MAX_SOURCES − 1 are present). Colour = dye transmittance × (LUT colour + settling correction).
+   */
+  cell(cc: Float64Array, out: Float32Array | Float64Array, o: number): void {
+    const lut = this.lut;
+    const t0 = Math.exp(-Math.max(0, cc[0]));
+    const t1 = Math.exp(-Math.max(0, cc[1]));
+    const t2 = Math.exp(-Math.max(0, cc[2]));
+    if (!lut) {
+      out[o] = t0;
+      out[o + 1] = t1;
+      out[o + 2] = t2;
+      return;
+    }
+    const F = this.lutF;
+    let alpha = 1;
+    for (let j = 0; j < this.P; j++) {
+      if (F[j] > PRESENT_FRACTION) {
+        const r = Math.max(0, cc[COLOUR_CHANNELS + j]) / F[j];
+        if (r < alpha) alpha = r;
+      }
+    }
+    const w = this.w;
+    w.fill(0);
+    let folded = alpha;
+    for (let j = 0; j < this.P; j++) {
+      const r = Math.max(0, cc[COLOUR_CHANNELS + j] - alpha * F[j]);
+      if (!(r > 0)) continue;
+      let axis = -1;
+      for (let a = 0; a < MAX_SOURCES - 1; a++) if (this.axes[a] === j) axis = a + 1;
+      if (axis > 0) w[axis] += r;
+      else folded += r;
+    }
+    w[0] = folded;
+    const lo = this.lutOut;
+    lut.lookup(w, lo, 0);
+    const d = this.delta;
+    out[o] = t0 * clamp01(lo[0] + d[0]);
+    out[o + 1] = t1 * clamp01(lo[1] + d[1]);
+    out[o + 2] = t2 * clamp01(lo[2] + d[2]);
+  }
+
+  /** The report fields of issue 5 (allocates; not for hot loops). */
+  report(): Record<string, unknown> {
+    this.sync();
+    const s = this.speciation;
+    const empty = !(this.container.volume > 1e-15);
+    const rgb = [1, 1, 1];
+    const turbidity = this.bulkColour(rgb);
+    const species: Record<string, number> = {};
+    let n = 0;
+    for (const [id, v] of Object.entries(s.mainSpecies(1e-6))) {
+      if (n++ >= 10) break;
+      species[id] = v;
+    }
+    const settled = this.sediment.settledReport_mg();
+    return {
+      pH: empty ? null : s.pH,
+      species_mol_L: species,
+      solids_mg: s.solidsReport_mg(),
+      solids_settled_mg: settled,
+      ionic_strength: s.ionicStrength_M,
+      turbidity,
+      chem_status: s.status,
+      color_linear: rgb,
+    };
+  }
+
+  /** Component moles now in the container (from the tracers). */
+  amounts(out: Float64Array = new Float64Array(NC)): Float64Array {
+    this.table.amountsOf(this.container.tracer, out);
+    return out;
+  }
+}
+
+function clamp01(v: number): number {
+  return Math.max(0, Math.min(1, v));
+}
