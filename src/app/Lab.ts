@@ -16,7 +16,7 @@ import { bench, dropperBottle, glassRod, testTubeRack, WASH_NOZZLE, washBottle }
 import { FrameStats } from './FrameStats';
 import { Hud } from './hud';
 import { createLabWorld, PARTICLE_CAPACITY, ROD_REST } from './labWorld';
-import { BENCH, CONTAINERS, DROPPERS, LAB_OFFSET, ROD, SINK, WASH_BOTTLE } from './layout';
+import { BENCH, CONTAINERS, DROPPER_STRENGTH, DROPPERS, dyeOf, LAB_OFFSET, ROD, SINK, WASH_BOTTLE } from './layout';
 
 /** One drop, m³ (0.05 mL) */
 const DROP = 5e-8;
@@ -85,10 +85,10 @@ export class Lab {
     this.grabbables.add({ id: ROD.id, name: ROD.name, kind: 'rod', position: new Vec3(...ROD.position), orientation: ROD_REST.clone(), grabHeight: ROD.length * 0.5 });
     for (const d of DROPPERS) {
       v.addProp(d.id, dropperBottle(d.id, d.name, d.colour), true);
-      this.grabbables.add({ id: d.id, name: d.name, kind: 'dropper', position: new Vec3(...d.position), orientation: new Quat(), grabHeight: 0.06, colour: d.colour });
+      this.grabbables.add({ id: d.id, name: d.name, kind: 'dropper', position: new Vec3(...d.position), orientation: new Quat(), grabHeight: 0.06, colour: dyeOf(d.colour, DROPPER_STRENGTH) });
     }
     v.addProp(WASH_BOTTLE.id, washBottle(WASH_BOTTLE.id), true);
-    this.grabbables.add({ id: WASH_BOTTLE.id, name: WASH_BOTTLE.name, kind: 'wash', position: new Vec3(...WASH_BOTTLE.position), orientation: new Quat(), grabHeight: 0.08, colour: WASH_BOTTLE.colour });
+    this.grabbables.add({ id: WASH_BOTTLE.id, name: WASH_BOTTLE.name, kind: 'wash', position: new Vec3(...WASH_BOTTLE.position), orientation: new Quat(), grabHeight: 0.08, colour: dyeOf(WASH_BOTTLE.colour) });
     this.syncProps();
   }
 

@@ -5,7 +5,7 @@ import { PRESETS } from '../liquid/geometry/shape';
 import { Quat } from '../liquid/math/quat';
 import { Vec3 } from '../liquid/math/vec3';
 import { LiquidWorld } from '../liquid/world';
-import { CONTAINERS, type ContainerSpec, ROD, SINK } from './layout';
+import { CONTAINERS, type ContainerSpec, dyeOf, ROD, SINK, WASH_BOTTLE } from './layout';
 
 export const PARTICLE_CAPACITY = 12000;
 /** the rod lies on the bench along +x (its axis, local +y, turned −90° about z) */
@@ -16,7 +16,7 @@ export function createLabWorld(): LiquidWorld {
   for (const spec of CONTAINERS) addSpec(world, spec);
   world.addRod({ id: ROD.id, position: new Vec3(...ROD.position), orientation: ROD_REST, radius: ROD.radius, length: ROD.length });
   world.addSink({ id: 'sink', min: new Vec3(...SINK.min), max: new Vec3(...SINK.max) });
-  world.addFaucet({ id: 'faucet', position: new Vec3(...SINK.faucet), flow: SINK.flow_m3s, tracer: [0.78, 0.88, 0.97], on: false });
+  world.addFaucet({ id: 'faucet', position: new Vec3(...SINK.faucet), flow: SINK.flow_m3s, tracer: dyeOf(WASH_BOTTLE.colour), on: false });
   return world;
 }
 
@@ -27,6 +27,6 @@ function addSpec(world: LiquidWorld, spec: ContainerSpec): void {
     position: new Vec3(...spec.position),
     orientation: new Quat(),
     volume_m3: spec.volume_mL * 1e-6,
-    tracer: spec.colour,
+    tracer: dyeOf(spec.colour),
   });
 }

@@ -1,7 +1,9 @@
 // Where everything sits on the bench, in model coordinates (SI metres; y up; the bench top
 // is model y = 0, x to the learner's right, +z toward the learner). The view puts the whole
 // lab group at LAB_OFFSET in the three.js scene, so the bench top stands 0.9 m above a
-// `local-floor` origin, 0.5 m in front of it.
+// `local-floor` origin, 0.5 m in front of it. Colours here are what the liquid looks like
+// (linear-RGB transmittance); the model carries them as dye optical densities (dye.ts), see
+// dyeOf() below.
 
 import type { PresetName } from '../liquid/geometry/shape';
 
@@ -17,7 +19,16 @@ export interface ContainerSpec {
   colour: [number, number, number];
 }
 
-const WATER: [number, number, number] = [0.78, 0.88, 0.97];
+const WATER: [number, number, number] = [0.93, 0.97, 1.0];
+
+/** linear-RGB transmittance → dye optical densities per channel (liquid/dye.ts), × strength */
+export function dyeOf(rgb: readonly number[], strength = 1): [number, number, number] {
+  const a = (c: number) => -Math.log(Math.max(1e-3, Math.min(1, c))) * strength;
+  return [a(rgb[0]), a(rgb[1]), a(rgb[2])];
+}
+
+/** a dropper's dye is concentrated: one 0.05 mL drop visibly tints 30 mL */
+export const DROPPER_STRENGTH = 60;
 
 export const CONTAINERS: readonly ContainerSpec[] = [
   { id: 'beaker-250', name: 'Beaker 250 mL', preset: 'beaker-250', position: [-0.16, 0, 0.06], volume_mL: 150, colour: [0.05, 0.18, 0.75] },

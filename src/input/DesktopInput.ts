@@ -64,6 +64,7 @@ export class DesktopInput {
   private moved = 0;
   private readonly pivot = new Vec3();
   private readonly pivotTarget = new Vec3();
+  private readonly dragOffset = new Vec3();
   private readonly keys = new Set<string>();
   private squeezing = false;
   enabled = true;
@@ -103,7 +104,12 @@ export class DesktopInput {
     const id = e.button === 0 ? this.view.pick(nx, ny) : null;
     const g = id ? this.grabbables.get(id) : undefined;
     if (g) {
+      const wasHanging = g.hovering;
       this.grab(g);
+      this.dragOffset.set(0, 0, 0);
+      this.followPointer(nx, ny);
+      // a dropper hanging over a glass is clicked where it is: keep it there, not under the ray
+      if (wasHanging) this.dragOffset.copy(grabPoint(g, _g)).sub(this.pivotTarget);
       this.followPointer(nx, ny);
       this.pivot.copy(this.pivotTarget);
     } else this.mode = 'orbit';
@@ -233,7 +239,8 @@ export class DesktopInput {
     if (Math.abs(_d.y) < 1e-4) return;
     const t = (planeY - _o.y) / _d.y;
     if (!(t > 0)) return;
-    this.pivotTarget.set(clamp(_o.x + _d.x * t, -0.8, 1.0), planeY, clamp(_o.z + _d.z * t, -0.35, 0.45));
+    const o = this.dragOffset;
+    this.pivotTarget.set(clamp(_o.x + _d.x * t + o.x, -0.8, 1.0), planeY + o.y, clamp(_o.z + _d.z * t + o.z, -0.35, 0.45));
   }
 
   private openingUnder(x: number, z: number): Opening | null {

@@ -18,7 +18,7 @@ export interface Grabbable {
   readonly restOrientation: Quat;
   /** the grab point above the pose origin, along the object's axis, m */
   readonly grabHeight: number;
-  /** linear RGB of what it dispenses (droppers, wash bottle) */
+  /** tracer concentrations of what it dispenses (droppers, wash bottle): dye optical densities */
   readonly colour?: readonly [number, number, number];
   held: boolean;
   /** a dropper or wash bottle left hanging over a container, instead of set on the bench */

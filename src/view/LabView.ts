@@ -44,6 +44,7 @@ export class LabView {
   private readonly raycaster = new Raycaster();
   private readonly pickables: Object3D[] = [];
   private highlighted: string | null = null;
+  private colourTurn = 0;
 
   constructor(opts: LabViewOptions) {
     this.renderer = new WebGLRenderer({ antialias: false, powerPreference: 'high-performance' });
@@ -71,6 +72,7 @@ export class LabView {
   addContainer(c: ContainerView): ContainerMesh {
     const m = new ContainerMesh(c);
     this.containers.set(c.id, m);
+    m.refreshColours();
     this.lab.add(m.group);
     this.pickables.push(m.glass);
     return m;
@@ -118,6 +120,12 @@ export class LabView {
 
   sync(particles: ParticlesView): void {
     for (const m of this.containers.values()) m.sync();
+    // one container's colour lattices per frame, round-robin
+    if (this.containers.size) {
+      this.colourTurn = (this.colourTurn + 1) % this.containers.size;
+      let i = 0;
+      for (const m of this.containers.values()) if (i++ === this.colourTurn) m.refreshColours();
+    }
     this.renderer.getDrawingBufferSize(_size);
     this.particles.sync(particles, particles.tracers, _size.y);
   }

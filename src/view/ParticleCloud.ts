@@ -1,3 +1,4 @@
+// Colours arrive as dye optical densities (liquid/dye.ts) and become transmittance in the shader.
 // The particle liquid as ONE Points draw: positions and colours copied into fixed buffers
 // each frame and a draw range of `count`. Round, camera-facing sprites sized in metres.
 // (On SwiftShader an InstancedMesh costs per instance; points are several times cheaper:
@@ -12,7 +13,7 @@ uniform float uViewportH;
 attribute vec3 colour;
 varying vec3 vColour;
 void main() {
-  vColour = colour;
+  vColour = exp(-max(colour, vec3(0.0))); // dye optical density → transmittance
   vec4 mv = modelViewMatrix * vec4(position, 1.0);
   gl_Position = projectionMatrix * mv;
   gl_PointSize = clamp(uSize * projectionMatrix[1][1] * 0.5 * uViewportH / max(-mv.z, 0.01), 1.5, 64.0);
@@ -67,9 +68,9 @@ export class ParticleCloud {
       const v = p.vol[i];
       const inv = v > 0 ? 1 / v : 0;
       const o = i * tracers;
-      C[3 * i] = tracers > 0 ? p.tracer[o] * inv : 0.6;
-      C[3 * i + 1] = tracers > 1 ? p.tracer[o + 1] * inv : 0.7;
-      C[3 * i + 2] = tracers > 2 ? p.tracer[o + 2] * inv : 0.9;
+      C[3 * i] = tracers > 0 ? p.tracer[o] * inv : 0;
+      C[3 * i + 1] = tracers > 1 ? p.tracer[o + 1] * inv : 0;
+      C[3 * i + 2] = tracers > 2 ? p.tracer[o + 2] * inv : 0;
     }
     if (n > 0) {
       this.pos.clearUpdateRanges();

@@ -30,7 +30,11 @@ uniform float uPlane;
 uniform float uWall;
 uniform vec2 uGrid;      // nx, nz
 uniform float uCell;
-attribute vec2 aCell;    // integer cell index, may be -1 or n on the border ring
+uniform sampler2D uColourTex;
+uniform float uUseLattice;
+uniform vec3 uColour;
+attribute vec2 aCell;
+varying vec3 vCol;    // integer cell index, may be -1 or n on the border ring
 varying vec3 vLocal;
 varying vec3 vN;
 varying vec3 vV;
@@ -47,6 +51,9 @@ void main() {
   float h = hAt(c);
   float dx = (hAt(c + ivec2(1, 0)) - hAt(c - ivec2(1, 0))) / (2.0 * uCell);
   float dz = (hAt(c + ivec2(0, 1)) - hAt(c - ivec2(0, 1))) / (2.0 * uCell);
+  ivec2 cc = clamp(c, ivec2(0), ivec2(uGrid) - 1);
+  bool isActive = texelFetch(uHeights, cc, 0).g > 0.5;
+  vCol = (uUseLattice > 0.5 && isActive) ? texelFetch(uColourTex, cc, 0).rgb : uColour;
   vec3 local = vec3(xz.x, y0 + h, xz.y);
   vLocal = local;
   vec3 nLocal = normalize(uUp - dx * vec3(1.0, 0.0, 0.0) - dz * vec3(0.0, 0.0, 1.0));
@@ -57,7 +64,8 @@ void main() {
 }`;
 
 const frag = /* glsl */ `
-uniform vec3 uColour;
+varying vec3 vCol;
+uniform float uOpacity;
 uniform float uR[${PROFILE_SAMPLES}];
 uniform float uH;
 varying vec3 vLocal;
@@ -79,9 +87,9 @@ void main() {
   vec3 r = reflect(-v, n);
   float spec = pow(max(0.0, dot(r, normalize(vec3(0.3, 0.9, 0.3)))), 60.0);
   float diffuse = 0.8 + 0.2 * max(0.0, dot(n, normalize(vec3(0.3, 0.9, 0.3))));
-  vec3 col = pow(uColour, vec3(1.0 / 2.2)) * diffuse;
+  vec3 col = pow(vCol, vec3(1.0 / 2.2)) * diffuse;
   col = mix(col, vec3(0.92, 0.95, 1.0), fres * 0.6) + spec * 0.8;
-  gl_FragColor = vec4(col, 0.93);
+  gl_FragColor = vec4(col, clamp(uOpacity + fres * 0.4 + spec, 0.0, 0.97));
 }`;
 
 export class SurfaceMesh {
@@ -108,6 +116,9 @@ export class SurfaceMesh {
         uGrid: { value: new Vector2(this.nx, this.nz) },
         uCell: { value: surface.cell },
         uColour: { value: new Color(0.2, 0.4, 0.9) },
+        uOpacity: { value: 0.9 },
+        uColourTex: { value: null },
+        uUseLattice: { value: 0 },
         uR: { value: Array.from(sampledRadii(shape, PROFILE_SAMPLES)) },
         uH: { value: shape.profile.height },
       },
@@ -137,8 +148,16 @@ export class SurfaceMesh {
     u.uPlane.value = planeOffset;
   }
 
-  setColour(c: Readonly<Color>): void {
+  setColour(c: Readonly<Color>, opacity: number): void {
     (this.mesh.material.uniforms.uColour.value as Color).copy(c);
+    this.mesh.material.uniforms.uOpacity.value = opacity;
+  }
+
+  /** Colour the surface from the surface lattice's texture (one texel per cell). */
+  useLattice(tex: DataTexture | null): void {
+    const u = this.mesh.material.uniforms;
+    u.uColourTex.value = tex;
+    u.uUseLattice.value = tex ? 1 : 0;
   }
 
   dispose(): void {

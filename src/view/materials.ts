@@ -2,7 +2,7 @@
 // sky reflection (no transmission pass); liquid is clipped in the fragment shader by the
 // free-surface plane in cavity-local coordinates, so it stays level however the glass tilts.
 
-import { Color, DoubleSide, ShaderMaterial, Vector3 } from 'three';
+import { Color, DoubleSide, ShaderMaterial, Vector3, Vector4 } from 'three';
 
 const glassVert = /* glsl */ `
 varying vec3 vN;
@@ -62,6 +62,9 @@ uniform vec3 uColour;
 uniform vec3 uUp;
 uniform float uPlane;
 uniform float uOpacity;
+uniform sampler2D uPlaneTex;
+uniform float uUsePlane;
+uniform vec4 uPlaneMap; // radius, row height, rows in the texture, rows holding liquid
 varying vec3 vLocal;
 varying vec3 vN;
 varying vec3 vV;
@@ -70,7 +73,15 @@ void main() {
   vec3 n = normalize(vN);
   float c = abs(dot(n, normalize(vV)));
   float depthish = 0.75 + 0.25 * c;
-  vec3 col = pow(uColour, vec3(1.0 / 2.2)) * depthish;
+  vec3 base = uColour;
+  if (uUsePlane > 0.5) {
+    // the interior plane's colour at this point's height and horizontal offset (MODEL.md §3)
+    float u = clamp((vLocal.x + uPlaneMap.x) / (2.0 * uPlaneMap.x), 0.0, 1.0);
+    float rowsNow = max(uPlaneMap.w, 1.0);
+    float v = clamp(vLocal.y / uPlaneMap.y, 0.5, rowsNow - 0.5) / uPlaneMap.z;
+    base = texture2D(uPlaneTex, vec2(u, v)).rgb;
+  }
+  vec3 col = pow(base, vec3(1.0 / 2.2)) * depthish;
   gl_FragColor = vec4(col, uOpacity);
 }`;
 
@@ -82,6 +93,9 @@ export function liquidBodyMaterial(wall: number): ShaderMaterial {
       uUp: { value: new Vector3(0, 1, 0) },
       uPlane: { value: 0 },
       uOpacity: { value: 0.88 },
+      uPlaneTex: { value: null },
+      uUsePlane: { value: 0 },
+      uPlaneMap: { value: new Vector4(1, 1, 1, 1) },
     },
     vertexShader: liquidVert,
     fragmentShader: liquidFrag,

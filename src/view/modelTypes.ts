@@ -5,6 +5,7 @@
 import type { ContainerShape } from '../liquid/geometry/shape';
 import type { Quat } from '../liquid/math/quat';
 import type { Vec3 } from '../liquid/math/vec3';
+import type { MixingView } from './LiquidColours';
 
 export interface SurfaceView {
   nx: number;
@@ -28,7 +29,9 @@ export interface ContainerView {
   /** the free surface is the plane up·p = planeOffset in cavity-local coordinates, m */
   readonly planeOffset: number;
   readonly surface: SurfaceView;
-  /** mean tracer concentrations (per m³) into out; channels 0..2 are linear RGB */
+  /** the colour lattices (surface and interior plane), when the model has them */
+  readonly mixing?: MixingView;
+  /** mean tracer concentrations (per m³) into out; channels 0..2 are dye optical densities */
   concentration(out: number[]): void;
 }
 

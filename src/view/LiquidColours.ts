@@ -1,0 +1,87 @@
+// The colour lattices (MODEL.md §3) as textures: the surface lattice's top layer (one texel
+// per surface cell, fetched per vertex) and the interior plane (columns × rows, sampled by
+// the liquid body's fragment shader at each side-face point's height and horizontal offset).
+// The model carries dye optical densities; texels hold their transmittance (linear RGB, 8 bit).
+// Colours change slowly, so callers refresh one container per frame, round-robin.
+
+import { DataTexture, LinearFilter, NearestFilter, RGBAFormat, UnsignedByteType } from 'three';
+import { dyeToLinear } from '../liquid/dye';
+
+export interface SurfaceLatticeView {
+  readonly nx: number;
+  readonly nz: number;
+  readonly mask: Uint8Array;
+  colourAt(ix: number, iz: number, out: number[], layer?: number): void;
+}
+
+export interface InteriorPlaneView {
+  readonly columns: number;
+  readonly maxRows: number;
+  readonly rows: number;
+  readonly radius: number;
+  readonly rowHeight: number;
+  columnOffset(c: number): number;
+  colourAt(offset_m: number, height_m: number, out: number[]): void;
+}
+
+export interface MixingView {
+  readonly surface: SurfaceLatticeView;
+  readonly plane: InteriorPlaneView;
+}
+
+const _c = [0, 0, 0, 0, 0, 0, 0, 0];
+const byte = (a: number) => Math.round(dyeToLinear(a) * 255);
+
+export class LiquidColours {
+  readonly surfaceTex: DataTexture;
+  readonly planeTex: DataTexture;
+  private readonly s: Uint8Array;
+  private readonly p: Uint8Array;
+
+  constructor(readonly mixing: MixingView) {
+    const { nx, nz } = mixing.surface;
+    this.s = new Uint8Array(nx * nz * 4).fill(255);
+    this.surfaceTex = new DataTexture(this.s, nx, nz, RGBAFormat, UnsignedByteType);
+    this.surfaceTex.minFilter = this.surfaceTex.magFilter = NearestFilter;
+    const { columns, maxRows } = mixing.plane;
+    this.p = new Uint8Array(columns * maxRows * 4).fill(255);
+    this.planeTex = new DataTexture(this.p, columns, maxRows, RGBAFormat, UnsignedByteType);
+    this.planeTex.minFilter = this.planeTex.magFilter = LinearFilter;
+    this.update();
+  }
+
+  update(): void {
+    const sl = this.mixing.surface;
+    const s = this.s;
+    for (let iz = 0; iz < sl.nz; iz++) {
+      for (let ix = 0; ix < sl.nx; ix++) {
+        const i = ix + sl.nx * iz;
+        if (!sl.mask[i]) continue; // keep the last colour: the shader only reads active cells' neighbours
+        sl.colourAt(ix, iz, _c, 0);
+        s[4 * i] = byte(_c[0]);
+        s[4 * i + 1] = byte(_c[1]);
+        s[4 * i + 2] = byte(_c[2]);
+      }
+    }
+    this.surfaceTex.needsUpdate = true;
+    const pl = this.mixing.plane;
+    const p = this.p;
+    const rows = Math.max(1, pl.rows);
+    for (let r = 0; r < pl.maxRows; r++) {
+      const h = (Math.min(r, rows - 1) + 0.5) * pl.rowHeight;
+      for (let c = 0; c < pl.columns; c++) {
+        pl.colourAt(pl.columnOffset(c), h, _c);
+        const o = 4 * (c + pl.columns * r);
+        p[o] = byte(_c[0]);
+        p[o + 1] = byte(_c[1]);
+        p[o + 2] = byte(_c[2]);
+      }
+    }
+    this.planeTex.needsUpdate = true;
+  }
+
+  dispose(): void {
+    this.surfaceTex.dispose();
+    this.planeTex.dispose();
+  }
+}
