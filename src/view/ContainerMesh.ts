@@ -2,7 +2,7 @@
 // surface plane in its fragment shader) and the surface grid, in one group that follows the
 // container's pose. sync() reads the model; it allocates nothing.
 
-import { type BufferGeometry, Color, Group, Mesh, type ShaderMaterial, Vector3, Vector4 } from 'three';
+import { type BufferGeometry, Color, Group, Mesh, type ShaderMaterial, Vector3, type Vector4 } from 'three';
 import { dyeToLinear } from '../liquid/dye';
 import { cavityGeometry, glassGeometry } from './glassGeometry';
 import { LiquidColours } from './LiquidColours';
@@ -57,9 +57,14 @@ export class ContainerMesh {
     this.body.visible = has;
     this.surface.mesh.visible = has;
     if (!has) return;
-    c.concentration(_rgb);
-    // the model carries dye optical densities; the eye sees their transmittance
-    this.colour.setRGB(dyeToLinear(_rgb[0]), dyeToLinear(_rgb[1]), dyeToLinear(_rgb[2]));
+    if (c.mixing?.meanDisplayColour) {
+      c.mixing.meanDisplayColour(_rgb); // the model's colourer (dye, or chemistry)
+      this.colour.setRGB(_rgb[0], _rgb[1], _rgb[2]);
+    } else {
+      c.concentration(_rgb);
+      // the model carries dye optical densities; the eye sees their transmittance
+      this.colour.setRGB(dyeToLinear(_rgb[0]), dyeToLinear(_rgb[1]), dyeToLinear(_rgb[2]));
+    }
     const opacity = liquidOpacity(this.colour);
     _up.set(c.up.x, c.up.y, c.up.z);
     const u = this.body.material.uniforms;

@@ -27,16 +27,31 @@ export interface InteriorPlaneView {
 export interface MixingView {
   readonly surface: SurfaceLatticeView;
   readonly plane: InteriorPlaneView;
+  /** displayed linear RGB per surface cell / plane cell, 3 floats each (the model's colourer: dye or chemistry) */
+  surfaceColours?(out: Float32Array): void;
+  planeColours?(out: Float32Array): void;
+  meanDisplayColour?(out: number[]): void;
 }
 
 const _c = [0, 0, 0, 0, 0, 0, 0, 0];
 const byte = (a: number) => Math.round(dyeToLinear(a) * 255);
+
+function toBytes(rgb: Float32Array, rgba: Uint8Array): void {
+  const n = rgb.length / 3;
+  for (let i = 0; i < n; i++) {
+    rgba[4 * i] = Math.round(Math.min(1, Math.max(0, rgb[3 * i])) * 255);
+    rgba[4 * i + 1] = Math.round(Math.min(1, Math.max(0, rgb[3 * i + 1])) * 255);
+    rgba[4 * i + 2] = Math.round(Math.min(1, Math.max(0, rgb[3 * i + 2])) * 255);
+  }
+}
 
 export class LiquidColours {
   readonly surfaceTex: DataTexture;
   readonly planeTex: DataTexture;
   private readonly s: Uint8Array;
   private readonly p: Uint8Array;
+  private readonly sf: Float32Array;
+  private readonly pf: Float32Array;
 
   constructor(readonly mixing: MixingView) {
     const { nx, nz } = mixing.surface;
@@ -47,10 +62,23 @@ export class LiquidColours {
     this.p = new Uint8Array(columns * maxRows * 4).fill(255);
     this.planeTex = new DataTexture(this.p, columns, maxRows, RGBAFormat, UnsignedByteType);
     this.planeTex.minFilter = this.planeTex.magFilter = LinearFilter;
+    this.sf = new Float32Array(nx * nz * 3).fill(1);
+    this.pf = new Float32Array(columns * maxRows * 3).fill(1);
     this.update();
   }
 
   update(): void {
+    const m = this.mixing;
+    if (m.surfaceColours && m.planeColours) {
+      // the model's own display colours (its colourer: the dye, or chemistry when present)
+      m.surfaceColours(this.sf);
+      m.planeColours(this.pf);
+      toBytes(this.sf, this.s);
+      toBytes(this.pf, this.p);
+      this.surfaceTex.needsUpdate = true;
+      this.planeTex.needsUpdate = true;
+      return;
+    }
     const sl = this.mixing.surface;
     const s = this.s;
     for (let iz = 0; iz < sl.nz; iz++) {
