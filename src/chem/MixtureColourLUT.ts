@@ -7,7 +7,8 @@
  * and its colour is the full chemistry (speciate → spectrum → sRGB) of that mixture.
  * Solving per cell per frame is too dear, so this table samples the colour on a grid
  * over (f_1 … f_{n−1}) (f_0 = 1 − Σ) and interpolates multilinearly. Nodes are
- * logit-spaced, dense near 0 and 1, because the chemistry is most nonlinear there:
+ * geometric near 0 and 1 (from 1e-4) and linear between, because the chemistry is
+ * sharpest where a little of one source meets a lot of another:
  * the last drop of titrant is a fraction ~1e-3 of the beaker, and at the endpoint
  * that fraction decides pink or colourless. Nodes are solved lazily on first use
  * (warm-started from the previous node), so a rebuild costs nothing up front.
@@ -23,20 +24,30 @@ import { Speciator } from './Speciator';
 export const MAX_SOURCES = 4;
 /** Default node count per axis by number of sources (1..4). */
 const DEFAULT_NODES = [1, 65, 25, 13];
-const LOGIT_SPAN = 9; // nodes span f ≈ 1e-4 … 1 − 1e-4 between the exact ends 0 and 1
-const SIG_LO = 1 / (1 + Math.exp(LOGIT_SPAN));
-const SIG_RANGE = 1 - 2 * SIG_LO;
+const END_MIN = 1e-4; // smallest non-zero node: a drop in ~0.5 L
+const END_MAX = 0.05; // geometric nodes up to here, linear from 0.1 to 0.9
 
-/** Node coordinate s ∈ [0, 1] → fraction f ∈ [0, 1]. */
-export function nodeFraction(s: number): number {
-  const sig = 1 / (1 + Math.exp(-LOGIT_SPAN * (2 * s - 1)));
-  return Math.min(1, Math.max(0, (sig - SIG_LO) / SIG_RANGE));
-}
-
-/** Inverse of nodeFraction. */
-export function fractionNode(f: number): number {
-  const sig = Math.min(1 - 1e-300, Math.max(1e-300, f * SIG_RANGE + SIG_LO));
-  return Math.min(1, Math.max(0, (Math.log(sig / (1 - sig)) / LOGIT_SPAN + 1) / 2));
+/**
+ * Node fractions along one axis (n ≥ 2): 0, geometric from 1e-4 to 0.05, linear from 0.1 to
+ * 0.9, the mirror image towards 1, and 1. Dense where the chemistry is sharp (a little
+ * of one source in a lot of another), even in the middle.
+ */
+export function lutNodes(n: number): Float64Array {
+  const out = new Float64Array(n);
+  if (n < 6) {
+    for (let i = 0; i < n; i++) out[i] = i / (n - 1);
+    return out;
+  }
+  const k = Math.max(1, Math.floor((n - 1) / 4)); // geometric nodes per end
+  const m = n - 2 - 2 * k; // linear nodes in the middle
+  const geo = (i: number) => (k === 1 ? 0.01 : END_MIN * (END_MAX / END_MIN) ** (i / (k - 1)));
+  let w = 0;
+  out[w++] = 0;
+  for (let i = 0; i < k; i++) out[w++] = geo(i);
+  for (let i = 0; i < m; i++) out[w++] = m === 1 ? 0.5 : 0.1 + (0.8 * i) / (m - 1);
+  for (let i = k - 1; i >= 0; i--) out[w++] = 1 - geo(i);
+  out[w] = 1;
+  return out;
 }
 
 export interface MixtureLutOptions {
@@ -51,6 +62,7 @@ export class MixtureColourLUT {
   private nSources = 0;
   private dims = 0;
   private nodes = 1;
+  private axis: Float64Array = new Float64Array(1);
   private conc: Float64Array = new Float64Array(0);
   private table: Float32Array = new Float32Array(0);
   private done: Uint8Array = new Uint8Array(0);
@@ -78,6 +90,7 @@ export class MixtureColourLUT {
     this.nSources = n;
     this.dims = n - 1;
     this.nodes = this.dims === 0 ? 1 : Math.max(2, this.opts.nodes ?? DEFAULT_NODES[this.dims]);
+    this.axis = lutNodes(Math.max(2, this.nodes));
     const nc = SYSTEM.nComp;
     this.conc = new Float64Array(n * nc);
     sources.forEach((s, k) => {
@@ -97,14 +110,19 @@ export class MixtureColourLUT {
     const d = this.dims;
     let sum = 0;
     for (let k = 0; k < this.nSources; k++) sum += Math.max(fractions[k] , 0);
-    const last = this.nodes - 1;
+    const axis = this.axis;
     const t = this.frac;
     for (let a = 0; a < d; a++) {
-      const f = sum > 0 && fractions[a + 1] > 0 ? fractions[a + 1] / sum : 0;
-      const u = fractionNode(f) * last;
-      const i = Math.min(last - 1, Math.floor(u));
-      this.base[a] = i;
-      t[a] = u - i;
+      const f = sum > 0 && fractions[a + 1] > 0 ? Math.min(1, fractions[a + 1] / sum) : 0;
+      let lo = 0;
+      let hi = this.nodes - 1;
+      while (hi - lo > 1) {
+        const mid = (lo + hi) >> 1;
+        if (axis[mid] <= f) lo = mid;
+        else hi = mid;
+      }
+      this.base[a] = lo;
+      t[a] = (f - axis[lo]) / (axis[hi] - axis[lo]);
     }
     out[offset] = 0;
     out[offset + 1] = 0;
@@ -142,7 +160,7 @@ export class MixtureColourLUT {
     for (let a = 0; a < this.dims; a++) {
       const i = rest % this.nodes;
       rest = (rest - i) / this.nodes;
-      fk[a + 1] = nodeFraction(i / (this.nodes - 1));
+      fk[a + 1] = this.axis[i];
       sum += fk[a + 1];
     }
     if (sum > 1) for (let a = 1; a <= this.dims; a++) fk[a] /= sum; // outside the simplex: clamp to its face

@@ -82,3 +82,27 @@ describe('MixtureColourLUT', () => {
     expect(o[3]).toBe(0);
   });
 });
+
+describe('MixtureColourLUT with four sources', () => {
+  // Away from the NH3 = HCl equivalence surface: across it a 13-node grid blurs the
+  // transition over one cell (documented in docs/chemistry.md).
+  it('blends copper, ammonia, acid and water as the direct chemistry does', () => {
+    const sources = [
+      Solution.water(0.01),
+      makeStock('CuSO4', { volume_mL: 10, conc_M: 0.05 }),
+      makeStock('NH3', { volume_mL: 10, conc_M: 2 }),
+      makeStock('HCl', { volume_mL: 10, conc_M: 1 }),
+    ];
+    const lut = new MixtureColourLUT(sources, { pathLength_m: PATH_M });
+    for (const f of [
+      [0, 0.5, 0.5, 0],
+      [0.4, 0.2, 0.3, 0.1],
+      [0.1, 0.5, 0.05, 0.35],
+    ]) {
+      const a = Number.parseInt(hexAt(lut, f).slice(1), 16);
+      const b = Number.parseInt(direct(sources, f).slice(1), 16);
+      for (const sh of [16, 8, 0]) expect(Math.abs(((a >> sh) & 255) - ((b >> sh) & 255)), `${f}`).toBeLessThan(16);
+    }
+    expect(lut.solvedNodes).toBeLessThan(13 ** 3 / 10); // lazily: only the corners used
+  });
+});
