@@ -58,7 +58,7 @@ describe('precipitates', () => {
       ],
     });
     const before = run.report().containers.T;
-    const [r0, g0, b0] = hexRgb(before.color);
+    const [r0, , b0] = hexRgb(before.color);
     expect(b0).toBeGreaterThan(r0); // Cu2+ is blue
     run.runUntil(4);
     let r = run.report().containers.T;
