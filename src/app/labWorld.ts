@@ -28,5 +28,6 @@ function addSpec(world: LiquidWorld, spec: ContainerSpec): void {
     orientation: new Quat(),
     volume_m3: spec.volume_mL * 1e-6,
     tracer: dyeOf(spec.colour),
+    ...(spec.gridN ? { gridN: spec.gridN } : {}),
   });
 }

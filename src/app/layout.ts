@@ -17,6 +17,9 @@ export interface ContainerSpec {
   volume_mL: number;
   /** linear RGB */
   colour: [number, number, number];
+  /** surface grid cells across the diameter (default: the world's). Narrow glass gets fewer:
+   * tiny cells make the colour lattices' explicit diffusion take many sub-steps per step. */
+  gridN?: number;
 }
 
 const WATER: [number, number, number] = [0.93, 0.97, 1.0];
@@ -34,10 +37,10 @@ export const CONTAINERS: readonly ContainerSpec[] = [
   { id: 'beaker-250', name: 'Beaker 250 mL', preset: 'beaker-250', position: [-0.16, 0, 0.06], volume_mL: 150, colour: [0.05, 0.18, 0.75] },
   { id: 'beaker-100', name: 'Beaker 100 mL', preset: 'beaker-100', position: [0.02, 0, 0.08], volume_mL: 30, colour: [0.85, 0.75, 0.08] },
   { id: 'flask', name: 'Erlenmeyer 250 mL', preset: 'erlenmeyer-250', position: [-0.36, 0, -0.04], volume_mL: 100, colour: [0.75, 0.08, 0.3] },
-  { id: 'cylinder', name: 'Graduated cylinder 100 mL', preset: 'graduated-cylinder-100', position: [0.3, 0, -0.02], volume_mL: 40, colour: WATER },
-  { id: 'tube-1', name: 'Test tube 1', preset: 'test-tube', position: [0.12, 0.012, -0.16], volume_mL: 8, colour: [0.1, 0.6, 0.15] },
-  { id: 'tube-2', name: 'Test tube 2', preset: 'test-tube', position: [0.16, 0.012, -0.16], volume_mL: 5, colour: WATER },
-  { id: 'tube-3', name: 'Test tube 3', preset: 'test-tube', position: [0.2, 0.012, -0.16], volume_mL: 0, colour: WATER },
+  { id: 'cylinder', name: 'Graduated cylinder 100 mL', preset: 'graduated-cylinder-100', position: [0.3, 0, -0.02], volume_mL: 40, colour: WATER, gridN: 14 },
+  { id: 'tube-1', name: 'Test tube 1', preset: 'test-tube', position: [0.12, 0.012, -0.16], volume_mL: 8, colour: [0.1, 0.6, 0.15], gridN: 10 },
+  { id: 'tube-2', name: 'Test tube 2', preset: 'test-tube', position: [0.16, 0.012, -0.16], volume_mL: 5, colour: WATER, gridN: 10 },
+  { id: 'tube-3', name: 'Test tube 3', preset: 'test-tube', position: [0.2, 0.012, -0.16], volume_mL: 0, colour: WATER, gridN: 10 },
   { id: 'waste', name: 'Waste beaker 600 mL', preset: 'beaker-600', position: [-0.56, 0, 0.1], volume_mL: 0, colour: WATER },
 ];
 
