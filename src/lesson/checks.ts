@@ -1,0 +1,66 @@
+// Completion checks: pure predicates over a LabObservation (issue 6). Each returns whether it
+// holds and, when it does not, a short reason for the teacher's debugging and the test logs.
+
+import type { LabObservation } from './observation';
+import type { CheckData } from './schema';
+
+export interface CheckResult {
+  ok: boolean;
+  /** why not, in lab units (English, for logs; the learner sees the step's hints) */
+  reason?: string;
+}
+
+const OK: CheckResult = { ok: true };
+const no = (reason: string): CheckResult => ({ ok: false, reason });
+
+function within(what: string, x: number | undefined, min: number | undefined, max: number | undefined, unit: string): CheckResult {
+  if (x === undefined || !Number.isFinite(x)) return no(`${what}: not measured`);
+  if (min !== undefined && x < min) return no(`${what} is ${round(x)}${unit}, below ${min}${unit}`);
+  if (max !== undefined && x > max) return no(`${what} is ${round(x)}${unit}, above ${max}${unit}`);
+  return OK;
+}
+
+export function evaluateCheck(c: CheckData, obs: LabObservation): CheckResult {
+  const containers = obs.report.containers;
+  const box = (id: string) => containers[id];
+  if ('all' in c) {
+    for (const x of c.all) {
+      const r = evaluateCheck(x, obs);
+      if (!r.ok) return r;
+    }
+    return OK;
+  }
+  if ('any' in c) {
+    const reasons: string[] = [];
+    for (const x of c.any) {
+      const r = evaluateCheck(x, obs);
+      if (r.ok) return OK;
+      reasons.push(r.reason ?? '');
+    }
+    return no(reasons.join('; or '));
+  }
+  if ('volume' in c) return within(`${c.volume.container} volume`, box(c.volume.container)?.volume_mL, c.volume.min_mL, c.volume.max_mL, ' mL');
+  if ('species' in c) {
+    const s = c.species;
+    const m = box(s.container)?.species_mol_L;
+    if (!m) return no(`${s.container}: no chemistry in the report`);
+    return within(`[${s.id}] in ${s.container}`, m[s.id] ?? 0, s.min_mol_L, s.max_mol_L, ' M');
+  }
+  if ('solid' in c) {
+    const s = c.solid;
+    const m = box(s.container)?.solids_mg;
+    if (!m) return no(`${s.container}: no chemistry in the report`);
+    return within(`${s.id} in ${s.container}`, m[s.id] ?? 0, s.min_mg, s.max_mg, ' mg');
+  }
+  if ('pH' in c) return within(`pH in ${c.pH.container}`, box(c.pH.container)?.pH, c.pH.min, c.pH.max, '');
+  if ('stirred' in c) return within(`stirring of ${c.stirred.container}`, obs.events.stirred_s[c.stirred.container] ?? 0, c.stirred.min_s, undefined, ' s');
+  if ('mixed' in c) return within(`mixedness of ${c.mixed.container}`, box(c.mixed.container)?.mixedness, c.mixed.min_mixedness, undefined, '');
+  if ('spilled' in c) return within('spilled', obs.report.totals.spilled_mL, undefined, c.spilled.max_mL, ' mL');
+  if ('drops' in c) return within(`drops from ${c.drops.dropper}`, obs.events.drops[c.drops.dropper] ?? 0, c.drops.min, undefined, '');
+  if ('added' in c) return within(`added to ${c.added.container}`, obs.events.added_mL[c.added.container] ?? 0, c.added.min_mL, c.added.max_mL, ' mL');
+  return no('unknown check');
+}
+
+function round(x: number): string {
+  return String(Math.abs(x) >= 0.01 || x === 0 ? Math.round(x * 100) / 100 : x.toExponential(2));
+}

@@ -1,0 +1,14 @@
+// Lessons (issue 6): the file format (schema.ts, load.ts), completion checks (checks.ts) over a
+// LabObservation (observation.ts, LabTracker.ts), the LessonPlayer model, the lab Notebook,
+// hidden unknowns (unknowns.ts) and the headless play-through (playThrough.ts). Pure TS, no DOM.
+
+export { type CheckResult, evaluateCheck } from './checks';
+export { LessonError, LessonStateError } from './errors';
+export { LabTracker, type LabTrackerOptions } from './LabTracker';
+export { type AnswerRecord, LessonPlayer, type LessonStatus, type PlayerEvent, type PlayerListener, type PlayerOptions, type PlayerSnapshot, type PlayerState, parseNumber } from './LessonPlayer';
+export { type Lesson, lessonExperiment, parseLesson, parseLessonValue } from './load';
+export { type CurvePoint, equivalencePoint, Notebook, type NotebookEntry, type NotebookKind } from './Notebook';
+export type { ContainerObservation, LabEvents, LabObservation, LabReportLike } from './observation';
+export { type PlayThroughOptions, type PlayThroughResult, playThrough } from './playThrough';
+export { type CheckData, LANGS, type Lang, LessonFile, type LessonFileData, type LocalizedText, type QuestionData, type StepData, type UnknownData } from './schema';
+export { drawUnknown, drawUnknowns, hash32, mulberry32 } from './unknowns';
