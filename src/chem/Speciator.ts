@@ -9,19 +9,22 @@
  *   solids    S_s = Σ_j b_sj (x_j + ln γ_j) − ln Ksp_s = 0   (saturation, SI = 0)
  * H+ is the proton component (TOTH); its mass balance is the proton condition, and
  * the charge balance then holds identically because every stockroom input is neutral.
- * γ from Davies (activity.ts), with I re-evaluated every iteration.
+ * γ from Davies (activity.ts), with I found by an outer safeguarded-secant loop.
  *
  * Method: positive-continued-fraction sweeps for a cold start (Carrayrou et al.,
  * AIChE J. 48 (2002) 894), then damped Newton–Raphson with a step cap and Armijo
- * backtracking on the row-scaled residual; solids by an active set on the saturation
- * index (add the most supersaturated, drop any with p < 0). Warm start from a previous
- * Speciation. Never NaN: non-convergence returns status 'max-iterations'/'singular'.
+ * backtracking on the row-scaled residual (PCF sweeps again when a Newton step cannot
+ * descend); solids by an active set on the saturation index (add the most
+ * supersaturated, drop any with p < 0). Warm start from a previous Speciation. Never
+ * NaN: non-convergence returns status 'max-iterations'/'singular'. The kernels
+ * (species, residual, Jacobian, PCF) live in TableauKernel.ts.
  * Units: mol/L inside; temperature 25 °C only (other values flagged in the status).
  */
 import { daviesLnGamma } from './activity';
 import { SYSTEM } from './database';
 import { solveInPlace } from './linalg';
 import { LN_ABSENT, SI_FLOOR, Speciation } from './Speciation';
+import { MAX_STEP as KERNEL_MAX_STEP, TableauKernel } from './TableauKernel';
 import type { Solution } from './Solution';
 
 export interface SpeciateOptions {
@@ -34,47 +37,17 @@ export interface SpeciateOptions {
   readonly precipitate?: boolean;
 }
 
+// module-local copies: hot loops should not read another module's bindings
 const NC = SYSTEM.nComp;
 const NS = SYSTEM.nSpecies;
 const NP = SYSTEM.nSolids;
 const H = SYSTEM.hIndex;
 const LN10 = Math.LN10;
-const LNC_MAX = 25; // cap on ln c during iterations (c ≤ 7e10 M): keeps exp finite
-const TOL = 1e-10; // scaled mass-balance residual
-const SAT_TOL = 1e-9; // ln units
-const MAX_STEP = 4; // max |Δ ln c| per Newton step
-const { start: SP_START, comp: SP_COMP, coef: SP_COEF } = SYSTEM.speciesRows;
+const MAX_STEP = KERNEL_MAX_STEP;
+const { start: SP_START, comp: SP_COMP } = SYSTEM.speciesRows;
 const { start: SO_START, comp: SO_COMP, coef: SO_COEF } = SYSTEM.solidRows;
-const Z2 = Float64Array.from(SYSTEM.speciesCharge, (z) => z * z);
 
-export class Speciator {
-  private readonly T = new Float64Array(NC);
-  private readonly x = new Float64Array(NC);
-  private readonly xTry = new Float64Array(NC);
-  private readonly c = new Float64Array(NC + NS);
-  private readonly lngZ2 = new Float64Array(26);
-  private readonly compOn = new Uint8Array(NC);
-  private readonly comps = new Int32Array(NC);
-  private readonly spOn = new Int32Array(NS);
-  private readonly solidCand = new Int32Array(NP);
-  private readonly solidOn = new Uint8Array(NP);
-  private readonly solidBan = new Uint8Array(NP);
-  private readonly p = new Float64Array(NP);
-  private readonly pTry = new Float64Array(NP);
-  private readonly pScale = new Float64Array(NP);
-  private readonly active = new Int32Array(NP);
-  private readonly scale = new Float64Array(NC);
-  private readonly J = new Float64Array((NC + NP) * (NC + NP));
-  private readonly rhs = new Float64Array(NC + NP);
-  private m = 0;
-  private nSp = 0;
-  private nCand = 0;
-  private nAct = 0;
-  private I = 0;
-  private iterations = 0;
-  private singular = false;
-  private allowSolids = true;
-
+export class Speciator extends TableauKernel {
   /** Solve `solution` into `out` (reused; pass the previous result as opts.warm). */
   solve(solution: Solution, out: Speciation = new Speciation(), opts: SpeciateOptions = {}): Speciation {
     const V = solution.volume_L;
@@ -203,96 +176,11 @@ export class Speciator {
     return true;
   }
 
-  private totalsIonicStrength(): number {
-    let I = 1e-7;
-    for (let a = 0; a < this.m; a++) {
-      const j = this.comps[a];
-      I += 0.5 * Math.abs(this.T[j]) * Z2[j];
-    }
-    return I;
-  }
 
-  private rebuildActive(): void {
-    let n = 0;
-    for (let s = 0; s < NP; s++) if (this.solidOn[s]) this.active[n++] = s;
-    this.nAct = n;
-  }
 
-  /** Species concentrations from x (fixed γ). */
-  private species(x: Float64Array): void {
-    const { c, lngZ2 } = this;
-    for (let a = 0; a < this.m; a++) {
-      const j = this.comps[a];
-      c[j] = Math.exp(Math.min(x[j] , LNC_MAX));
-    }
-    for (let n = 0; n < this.nSp; n++) {
-      const i = this.spOn[n];
-      let lnc = SYSTEM.speciesLnK[i] - lngZ2[Z2[NC + i]];
-      for (let k = SP_START[i]; k < SP_START[i + 1]; k++) {
-        const j = SP_COMP[k];
-        lnc += SP_COEF[k] * (x[j] + lngZ2[Z2[j]]);
-      }
-      c[NC + i] = Math.exp(Math.min(lnc , LNC_MAX));
-    }
-  }
 
-  private ionicStrength(): number {
-    const { c } = this;
-    let I = 0;
-    for (let a = 0; a < this.m; a++) I += c[this.comps[a]] * Z2[this.comps[a]];
-    for (let n = 0; n < this.nSp; n++) I += c[NC + this.spOn[n]] * Z2[NC + this.spOn[n]];
-    return 0.5 * I;
-  }
 
-  /** Scaled residuals into rhs (negated), scales into `scale`; returns the merit Σ r². */
-  private residual(x: Float64Array, p: Float64Array): number {
-    const { c, T, rhs, scale, m } = this;
-    for (let a = 0; a < m; a++) {
-      const j = this.comps[a];
-      rhs[j] = c[j] - T[j];
-      scale[j] = c[j] + Math.abs(T[j]);
-    }
-    for (let n = 0; n < this.nSp; n++) {
-      const i = this.spOn[n];
-      const ci = c[NC + i];
-      for (let k = SP_START[i]; k < SP_START[i + 1]; k++) {
-        const j = SP_COMP[k];
-        rhs[j] += SP_COEF[k] * ci;
-        scale[j] += Math.abs(SP_COEF[k]) * ci;
-      }
-    }
-    for (let q = 0; q < this.nAct; q++) {
-      const s = this.active[q];
-      for (let k = SO_START[s]; k < SO_START[s + 1]; k++) {
-        const j = SO_COMP[k];
-        rhs[j] += SO_COEF[k] * p[s];
-        scale[j] += Math.abs(SO_COEF[k] * p[s]);
-      }
-    }
-    let merit = 0;
-    for (let a = 0; a < m; a++) {
-      const j = this.comps[a];
-      const r = rhs[j] / scale[j];
-      rhs[j] = -r;
-      merit += r * r;
-    }
-    for (let q = 0; q < this.nAct; q++) {
-      const s = this.active[q];
-      const S = this.lnIAP(s, x) - SYSTEM.solidLnKsp[s];
-      rhs[NC + q] = -S;
-      merit += S * S;
-    }
-    return merit;
-  }
 
-  private lnIAP(s: number, x: Float64Array): number {
-    let v = 0;
-    for (let k = SO_START[s]; k < SO_START[s + 1]; k++) {
-      const j = SO_COMP[k];
-      v += SO_COEF[k] * (x[j] + this.lngZ2[Z2[j]]);
-    }
-    return v;
-  }
 
   /** Damped Newton on the current active set. Returns false when it cannot converge. */
   private newton(maxIt: number): boolean {
@@ -337,48 +225,9 @@ export class Speciator {
     return false;
   }
 
-  private readonly rhsPacked = new Float64Array(NC + NP);
 
-  private isConverged(): boolean {
-    for (let a = 0; a < this.m; a++) if (Math.abs(this.rhs[this.comps[a]]) > TOL) return false;
-    for (let q = 0; q < this.nAct; q++) if (Math.abs(this.rhs[NC + q]) > SAT_TOL) return false;
-    return true;
-  }
 
-  /** Row-scaled Jacobian in the packed order [comps (ln c)..., solids (p/pScale)...]. */
-  private jacobian(dim: number): void {
-    const { J, c, m, scale } = this;
-    J.fill(0, 0, dim * dim);
-    const pos = this.posOf;
-    for (let a = 0; a < m; a++) {
-      const j = this.comps[a];
-      pos[j] = a;
-      J[a * dim + a] = c[j];
-    }
-    for (let n = 0; n < this.nSp; n++) {
-      const i = this.spOn[n];
-      const ci = c[NC + i];
-      for (let k = SP_START[i]; k < SP_START[i + 1]; k++) {
-        const rj = pos[SP_COMP[k]];
-        const ak = SP_COEF[k] * ci;
-        for (let l = SP_START[i]; l < SP_START[i + 1]; l++) J[rj * dim + pos[SP_COMP[l]]] += ak * SP_COEF[l];
-      }
-    }
-    for (let a = 0; a < m; a++) {
-      const inv = 1 / scale[this.comps[a]];
-      for (let k = 0; k < m; k++) J[a * dim + k] *= inv;
-    }
-    for (let q = 0; q < this.nAct; q++) {
-      const s = this.active[q];
-      for (let k = SO_START[s]; k < SO_START[s + 1]; k++) {
-        const a = pos[SO_COMP[k]];
-        J[a * dim + m + q] = (SO_COEF[k] * this.pScale[s]) / scale[SO_COMP[k]];
-        J[(m + q) * dim + a] = SO_COEF[k];
-      }
-    }
-  }
 
-  private readonly posOf = new Int32Array(NC);
 
   /** One active-set change; returns false when the set is final. */
   private updateActiveSet(): boolean {
@@ -418,47 +267,7 @@ export class Speciator {
     return true;
   }
 
-  /** Positive-continued-fraction sweeps: a cheap, robust cold start (no solids). */
-  private pcf(sweeps: number): void {
-    const { x, c, T } = this;
-    const P = this.scale;
-    const N = this.rhs;
-    const W = this.order;
-    for (let sweep = 0; sweep < sweeps; sweep++) {
-      this.species(x);
-      for (let a = 0; a < this.m; a++) {
-        const j = this.comps[a];
-        P[j] = c[j];
-        N[j] = 0;
-        W[j] = c[j];
-      }
-      for (let n = 0; n < this.nSp; n++) {
-        const i = this.spOn[n];
-        const ci = c[NC + i];
-        for (let k = SP_START[i]; k < SP_START[i + 1]; k++) {
-          const j = SP_COMP[k];
-          const a = SP_COEF[k];
-          if (a > 0) {
-            P[j] += a * ci;
-            W[j] += a * a * ci;
-          } else N[j] -= a * ci;
-        }
-      }
-      let worst = 0;
-      for (let a = 0; a < this.m; a++) {
-        const j = this.comps[a];
-        const t = T[j];
-        const ratio = (N[j] + (Math.max(t , 0))) / (P[j] + (t < 0 ? -t : 0));
-        const d = Math.log(ratio > 0 ? ratio : 1e-300) / (W[j] / P[j]);
-        x[j] += d > MAX_STEP ? MAX_STEP : Math.max(d , -MAX_STEP);
-        worst = Math.max(worst, Math.abs(d));
-      }
-      if (worst < 0.05) break;
-    }
-  }
 
-  /** Per-component scratch: mean reaction order in the PCF sweep. */
-  private readonly order = new Float64Array(NC);
 
   private write(out: Speciation, V: number, ok: boolean): void {
     const { x, c, p } = this;

@@ -5,9 +5,11 @@
  * path ℓ given in metres (converted to cm here). The per-species ε(λ) tables are
  * built once at load; evaluating a spectrum allocates nothing.
  */
-import { N_LAMBDA, lambdaAt } from './cmf';
+import { N_LAMBDA as N_LAMBDA_CMF, lambdaAt } from './cmf';
 import { SYSTEM } from './database';
 import { type Band, SPECTRA } from './data/spectra';
+
+const N_LAMBDA = N_LAMBDA_CMF; // module-local: read in hot loops
 
 const FOUR_LN2 = 4 * Math.LN2;
 

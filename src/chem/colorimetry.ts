@@ -7,8 +7,10 @@
  * is exactly sRGB white (a von Kries correction of the fit's error, documented).
  * Units: T dimensionless on the 380–780 nm / 5 nm grid; XYZ relative (Y of white 1).
  */
-import { N_LAMBDA, lambdaAt, xBar, yBar, zBar } from './cmf';
+import { N_LAMBDA as N_LAMBDA_CMF, lambdaAt, xBar, yBar, zBar } from './cmf';
 import { D65_SPD, D65_START_NM, D65_STEP_NM } from './data/d65';
+
+const N_LAMBDA = N_LAMBDA_CMF; // module-local: read in hot loops
 
 export const WHITE_D65: readonly [number, number, number] = [0.95047, 1, 1.08883];
 
