@@ -73,10 +73,19 @@ export function main(argv: string[], out: (s: string) => void, err: (s: string) 
   }
 }
 
+/** pH, solids and turbidity of a container's report (issue 5), when the chemistry gave them. */
+function chemLine(c: WorldReport['containers'][string]): string {
+  if (typeof c.pH !== 'number') return '';
+  const solids = Object.entries((c.solids_mg as Record<string, number> | undefined) ?? {})
+    .map(([id, mg]) => `${id} ${mg.toFixed(1)} mg`)
+    .join(', ');
+  return `  pH ${c.pH.toFixed(2)}${solids ? `  solids ${solids}` : ''}${typeof c.turbidity === 'number' && c.turbidity > 0.01 ? `  turbidity ${c.turbidity.toFixed(2)}` : ''}`;
+}
+
 function humanReport(title: string, r: WorldReport): string {
   const lines = [`${title} — ${r.time_s.toFixed(2)} s, ${r.steps} steps`];
   for (const [id, c] of Object.entries(r.containers)) {
-    lines.push(`  ${id.padEnd(10)} ${c.volume_mL.toFixed(2).padStart(8)} mL  level ${c.level_mm.toFixed(1)} mm  tilt ${c.tilt_deg.toFixed(1)}°  ${c.color}`);
+    lines.push(`  ${id.padEnd(10)} ${c.volume_mL.toFixed(2).padStart(8)} mL  level ${c.level_mm.toFixed(1)} mm  tilt ${c.tilt_deg.toFixed(1)}°  ${c.color}${chemLine(c)}`);
   }
   const t = r.totals;
   lines.push(`  totals: ${t.in_containers_mL.toFixed(3)} mL in glass, ${t.in_flight_mL.toFixed(3)} in flight, ${t.spilled_mL.toFixed(3)} spilled, drift ${t.drift_mL.toExponential(2)} mL`);
