@@ -38,7 +38,7 @@ export { speciate, type SpeciateCallOptions } from './speciate';
 export { Speciator, type SpeciateOptions } from './Speciator';
 export { Speciation, type SolveStatus, SI_FLOOR } from './Speciation';
 export { solutionColour, speciationColour, speciationColourInto, type ColourResult, type SolutionColourOptions } from './colour';
-export { MixtureColourLUT, MAX_SOURCES, type MixtureLutOptions } from './MixtureColourLUT';
+export { MixtureColourLUT, MAX_SOURCES, lutNodes, type MixtureLutOptions } from './MixtureColourLUT';
 export { Sediment, SETTLING_TIME_S } from './Sediment';
 export { ContainerChemistry, type ChemReport } from './ContainerChemistry';
 export { linearToHex, hexToLinear, encodeSrgb, decodeSrgb, transmittanceToXYZ, xyzToLinearSrgb } from './colorimetry';

@@ -31,6 +31,12 @@ describe('pH against PHREEQC', () => {
       it(`${c.name}: within ${TOL_PH} of phreeqc.dat`, () => {
         expect(Math.abs(speciate(mixture(c.mix)).pH - pd)).toBeLessThan(TOL_PH);
       });
+    } else if (pd !== undefined) {
+      it(`${c.name}: below phreeqc.dat by no more than the NaCO3- ion pair explains`, () => {
+        const d = speciate(mixture(c.mix)).pH - pd;
+        expect(d).toBeLessThan(0.01);
+        expect(d).toBeGreaterThan(-0.15);
+      });
     }
   }
 });
