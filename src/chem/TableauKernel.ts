@@ -19,22 +19,31 @@ const { start: SO_START, comp: SO_COMP, coef: SO_COEF } = SYSTEM.solidRows;
 const Z2 = Float64Array.from(SYSTEM.speciesCharge, (z) => z * z);
 
 export class TableauKernel {
+  /** total of each component, mol/L */
   protected readonly T = new Float64Array(NC);
+  /** unknowns: ln free concentration of each component (trial point in xTry) */
   protected readonly x = new Float64Array(NC);
   protected readonly xTry = new Float64Array(NC);
+  /** concentration of every species (components first), mol/L */
   protected readonly c = new Float64Array(NC + NS);
+  /** ln γ by z² (Davies at the current I) */
   protected readonly lngZ2 = new Float64Array(26);
+  /** components present (1/0), their list `comps[0..m)`, complexes present `spOn[0..nSp)` */
   protected readonly compOn = new Uint8Array(NC);
   protected readonly comps = new Int32Array(NC);
   protected readonly spOn = new Int32Array(NS);
+  /** solids whose ions are all present, those in the active set, and those tried this round */
   protected readonly solidCand = new Int32Array(NP);
   protected readonly solidOn = new Uint8Array(NP);
   protected readonly solidBan = new Uint8Array(NP);
+  /** solid amounts, mol/L (unknowns of the active solids), and their column scale */
   protected readonly p = new Float64Array(NP);
   protected readonly pTry = new Float64Array(NP);
   protected readonly pScale = new Float64Array(NP);
   protected readonly active = new Int32Array(NP);
+  /** row scale of each mass balance: the gross amount over all species, mol/L */
   protected readonly scale = new Float64Array(NC);
+  /** Jacobian (row-major, packed order) and −residual (mass rows by component, solid rows at NC + q) */
   protected readonly J = new Float64Array((NC + NP) * (NC + NP));
   protected readonly rhs = new Float64Array(NC + NP);
   protected m = 0;
