@@ -85,6 +85,13 @@ async function run(kind) {
       idle_fps: +(1000 / Math.max(1, idle.frame_ms_median)).toFixed(1),
       sim_js_ms_median: +stats.js_ms_median.toFixed(2),
       sim_js_ms_p95: +stats.js_ms_p95.toFixed(2),
+      // the split: the app's own JS (input, view sync, HUD) and the model's fixed steps
+      app_js_ms_median: +stats.view_ms_median.toFixed(2),
+      app_js_ms_p95: +stats.view_ms_p95.toFixed(2),
+      world_steps_per_frame_median: stats.steps_per_frame_median,
+      world_step_ms_median: +rep.diagnostics.step_ms_median.toFixed(2),
+      // sim+JS for a 60 Hz display (one frame = 2 steps of 1/120 s)
+      sim_js_ms_at_60hz_est: +(stats.view_ms_median + 2 * rep.diagnostics.step_ms_median).toFixed(2),
       frame_ms_median: +stats.frame_ms_median.toFixed(1),
       frame_ms_p95: +stats.frame_ms_p95.toFixed(1),
       fps_median: +(1000 / Math.max(1, stats.frame_ms_median)).toFixed(1),
@@ -111,6 +118,6 @@ if (json) console.log(JSON.stringify(out, null, 2));
 else {
   console.log(`JS ${out.js_gzip_kB} kB gzipped (${out.js_gzip_with_iwer_kB} kB with IWER)`);
   for (const r of results) {
-    console.log(`${r.gl}: ${r.renderer}\n  sim+JS ${r.sim_js_ms_median} ms median, ${r.sim_js_ms_p95} ms p95; frame ${r.frame_ms_median} ms (${r.fps_median} fps, idle ${r.idle_fps} fps); first frame ${r.first_frame_ms} ms`);
+    console.log(`${r.gl}: ${r.renderer}\n  sim+JS ${r.sim_js_ms_median} ms median, ${r.sim_js_ms_p95} ms p95 (app ${r.app_js_ms_median} ms + ${r.world_steps_per_frame_median} world steps of ${r.world_step_ms_median} ms); frame ${r.frame_ms_median} ms (${r.fps_median} fps, idle ${r.idle_fps} fps); first frame ${r.first_frame_ms} ms`);
   }
 }

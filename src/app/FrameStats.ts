@@ -31,13 +31,31 @@ export function quantile(values: number[], q: number): number {
 export class FrameStats {
   readonly js = new Ring(600);
   readonly frame = new Ring(600);
+  /** the part of js that is not world.advance: input, prop and view sync, HUD, ms */
+  readonly view = new Ring(600);
+  /** world steps taken per frame */
+  readonly steps = new Ring(600);
   frames = 0;
   firstFrameAt = 0;
 
-  summary(): { frames: number; js_ms_median: number; js_ms_p95: number; frame_ms_median: number; frame_ms_p95: number; first_frame_ms: number } {
+  summary(): {
+    frames: number;
+    js_ms_median: number;
+    js_ms_p95: number;
+    view_ms_median: number;
+    view_ms_p95: number;
+    steps_per_frame_median: number;
+    frame_ms_median: number;
+    frame_ms_p95: number;
+    first_frame_ms: number;
+  } {
     const js = this.js.values();
     const fr = this.frame.values();
+    const vw = this.view.values();
     return {
+      view_ms_median: quantile(vw, 0.5),
+      view_ms_p95: quantile(vw, 0.95),
+      steps_per_frame_median: quantile(this.steps.values(), 0.5),
       frames: this.frames,
       js_ms_median: quantile(js, 0.5),
       js_ms_p95: quantile(js, 0.95),

@@ -48,7 +48,7 @@ export class Lab {
     this.view = new LabView({ canvasParent: root, labOffset: LAB_OFFSET, particleCapacity: PARTICLE_CAPACITY });
     this.grabbables = new Grabbables(this.world);
     this.buildScene();
-    const orbit = new OrbitCamera(this.view.camera, { x: LAB_OFFSET.x, y: LAB_OFFSET.y + 0.05, z: LAB_OFFSET.z });
+    const orbit = new OrbitCamera(this.view.camera, { x: LAB_OFFSET.x + 0.1, y: LAB_OFFSET.y + 0.05, z: LAB_OFFSET.z });
     const actions = {
       drop: (id: string) => this.drop(id),
       squeeze: (id: string, on: boolean) => this.squeeze(id, on),
@@ -150,12 +150,15 @@ export class Lab {
     if (this.view.renderer.xr.isPresenting) this.xr.update();
     else this.desktop.update(dt);
     this.squirt(dt);
-    this.world.advance(dt);
+    const a0 = performance.now();
+    this.stats.steps.push(this.world.advance(dt));
+    const a1 = performance.now();
     this.syncProps();
     this.view.sync(this.world.particles);
     this.updateHud();
     const js = performance.now() - t0;
     this.stats.js.push(js);
+    this.stats.view.push(js - (a1 - a0));
     this.view.render();
     this.stats.frames++;
     if (this.stats.frames === 1) {

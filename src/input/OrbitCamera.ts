@@ -14,7 +14,7 @@ export const ORBIT_LIMITS = {
 export class OrbitCamera {
   azimuth = 0;
   polar = 0.95;
-  distance = 0.85;
+  distance = 1.05;
   constructor(
     private readonly camera: PerspectiveCamera,
     /** the orbit centre in world (scene) coordinates */
@@ -38,7 +38,7 @@ export class OrbitCamera {
   reset(): void {
     this.azimuth = 0;
     this.polar = 0.95;
-    this.distance = 0.85;
+    this.distance = 1.05;
     this.apply();
   }
 
