@@ -114,6 +114,16 @@ describe('robustness', () => {
     );
   });
 
+  it('is deterministic: the same input gives the same bits whatever was solved before', () => {
+    const a = () => Solution.mix(makeStock('Pb(NO3)2', { volume_mL: 10 }), makeStock('KI', { volume_mL: 12 }));
+    const first = speciate(a());
+    speciate(Solution.mix(makeStock('FeCl3', { volume_mL: 5 }), makeStock('NaOH', { volume_mL: 20 })));
+    const again = speciate(a());
+    expect(Array.from(again.species_M)).toEqual(Array.from(first.species_M));
+    expect(Array.from(again.solids_mol)).toEqual(Array.from(first.solids_mol));
+    expect(again.iterations).toBe(first.iterations);
+  });
+
   it('a warm start gives the same answer as a cold one, in fewer iterations', () => {
     const s = Solution.mix(makeStock('CuSO4', { volume_mL: 10 }), makeStock('NH3', { volume_mL: 30, conc_M: 1 }));
     const cold = speciate(s);
