@@ -178,7 +178,7 @@ function zodIssues(err: z.ZodError): ExperimentIssue[] {
       continue;
     }
     if (i.code === 'invalid_union' && 'note' in i && i.note === 'No matching discriminator') {
-      out.push({ path: formatPath([...i.path, 'kind']), message: 'expected "kind": "numeric" or "choice"' });
+      out.push({ path: formatPath(i.path.at(-1) === 'kind' ? i.path : [...i.path, 'kind']), message: 'expected "kind": "numeric" or "choice"' });
       continue;
     }
     out.push({ path: formatPath(i.path), message: i.message.replace(/^Invalid input: /, '') });
