@@ -3,7 +3,7 @@
 // wheel tilt) and a stir (the rod dragged in circles in the 250 mL beaker), then reports
 // sim+JS ms per frame (median, p95: performance.now() around input → world.advance → view
 // sync in the page), frame time, time to first frame and the gzipped JS size.
-//   node scripts/bench-browser.mjs [--json] [--gl=auto|swiftshader|llvmpipe|both]
+//   node scripts/bench-browser.mjs [--json] [--gl=auto|swiftshader|llvmpipe|both] [--particles]
 // CPU renderers (SwiftShader, llvmpipe): frame rates here are not a headset's.
 
 import { readdirSync, readFileSync } from 'node:fs';
@@ -107,7 +107,34 @@ async function run(kind) {
   }
 }
 
+/** --particles: the faucet streams ~15 000 particles/s into the sink (about 4–5 k in flight);
+ * compares one Points draw with an InstancedMesh of quads on the same renderer. */
+async function particleRun(kind, renderer) {
+  const { server, url } = await serveDist();
+  const browser = await launch(glArgs(kind === 'llvmpipe' ? 'mesa' : kind));
+  try {
+    const page = await browser.context.newPage();
+    await page.setViewportSize({ width: 1280, height: 720 });
+    await page.goto(`${url}?stress=15000&particles=${renderer}`);
+    await page.waitForFunction(() => window.meniscus !== undefined);
+    await page.evaluate(() => window.meniscus.ready);
+    await page.waitForTimeout(4000);
+    const s = await page.evaluate(() => window.meniscus.stats());
+    const n = await page.evaluate(() => window.meniscus.particles());
+    return { gl: kind, particles_renderer: renderer, particles_in_flight: n, frame_ms_median: +s.frame_ms_median.toFixed(1), fps: +(1000 / s.frame_ms_median).toFixed(1), app_js_ms_median: +s.view_ms_median.toFixed(2) };
+  } finally {
+    await browser.close();
+    server.close();
+  }
+}
+
 const kinds = glOpt === 'both' ? ['swiftshader', 'llvmpipe'] : [glOpt];
+if (argv.includes('--particles')) {
+  const rows = [];
+  for (const k of kinds) for (const r of ['points', 'instanced']) rows.push(await particleRun(k, r));
+  console.log(json ? JSON.stringify(rows, null, 2) : rows.map((r) => JSON.stringify(r)).join('\n'));
+  process.exit(0);
+}
 const results = [];
 for (const k of kinds) {
   log(`running (${k}) …`);

@@ -43,9 +43,9 @@ export class Lab {
   private firstFrame!: () => void;
   readonly firstFrameDone = new Promise<void>((r) => (this.firstFrame = r));
 
-  constructor(root: HTMLElement) {
+  constructor(root: HTMLElement, opts: { particles?: 'points' | 'instanced' } = {}) {
     this.world = createLabWorld();
-    this.view = new LabView({ canvasParent: root, labOffset: LAB_OFFSET, particleCapacity: PARTICLE_CAPACITY });
+    this.view = new LabView({ canvasParent: root, labOffset: LAB_OFFSET, particleCapacity: PARTICLE_CAPACITY, particleRenderer: opts.particles });
     this.grabbables = new Grabbables(this.world);
     this.buildScene();
     const orbit = new OrbitCamera(this.view.camera, { x: LAB_OFFSET.x + 0.1, y: LAB_OFFSET.y + 0.05, z: LAB_OFFSET.z });
@@ -114,6 +114,12 @@ export class Lab {
   private squeeze(id: string, on: boolean): void {
     if (on) this.squirting = id;
     else if (this.squirting === id) this.squirting = null;
+  }
+
+  /** Runs the faucet at `perSecond` particles/s into the sink (the particle-rendering bench). */
+  stressFaucet(perSecond: number): void {
+    this.faucetOn = perSecond > 0;
+    this.world.setFaucet('faucet', this.faucetOn, perSecond * this.world.particleVolume);
   }
 
   toggleFaucet(): void {

@@ -18,7 +18,8 @@ async function boot(): Promise<void> {
     xrDevice = device;
   }
   const root = document.getElementById('app')!;
-  const lab = new Lab(root);
+  const lab = new Lab(root, { particles: params.particles });
+  if (params.stress > 0) lab.stressFaucet(params.stress);
   lab.hud.toolbar.appendChild(vrButton(lab.view.renderer, () => undefined));
   if (params.perf) lab.hud.toggleFrameTime();
   installHook(lab, lab.firstFrameDone, xrDevice);

@@ -20,6 +20,7 @@ import {
   WebGLRenderer,
 } from 'three';
 import { ContainerMesh } from './ContainerMesh';
+import { InstancedParticles } from './InstancedParticles';
 import type { ContainerView, ParticlesView } from './modelTypes';
 import { ParticleCloud } from './ParticleCloud';
 
@@ -27,6 +28,8 @@ export interface LabViewOptions {
   canvasParent: HTMLElement;
   labOffset: { x: number; y: number; z: number };
   particleCapacity: number;
+  /** 'points' (default, one Points draw) or 'instanced' (InstancedMesh quads, for comparison) */
+  particleRenderer?: 'points' | 'instanced';
 }
 
 const _v = new Vector3();
@@ -41,6 +44,7 @@ export class LabView {
   readonly containers = new Map<string, ContainerMesh>();
   readonly props = new Map<string, Object3D>();
   readonly particles: ParticleCloud;
+  private readonly instanced: InstancedParticles | null = null;
   private readonly raycaster = new Raycaster();
   private readonly pickables: Object3D[] = [];
   private highlighted: string | null = null;
@@ -64,6 +68,11 @@ export class LabView {
     this.scene.add(this.lab);
     this.particles = new ParticleCloud(opts.particleCapacity);
     this.lab.add(this.particles.points);
+    if (opts.particleRenderer === 'instanced') {
+      this.instanced = new InstancedParticles(opts.particleCapacity);
+      this.particles.points.visible = false;
+      this.lab.add(this.instanced.mesh);
+    }
     this.scene.add(this.camera);
     this.resize();
     window.addEventListener('resize', () => this.resize());
@@ -127,7 +136,8 @@ export class LabView {
       for (const m of this.containers.values()) if (i++ === this.colourTurn) m.refreshColours();
     }
     this.renderer.getDrawingBufferSize(_size);
-    this.particles.sync(particles, particles.tracers, _size.y);
+    if (this.instanced) this.instanced.sync(particles);
+    else this.particles.sync(particles, particles.tracers, _size.y);
   }
 
   render(): void {
