@@ -80,6 +80,7 @@ describe('diffusion', () => {
   it('damps the checkerboard mode (λ kept at 0.8 of the stability limit)', () => {
     const n = 12;
     const l = new SurfaceLattice({ nx: n, nz: n, cell: 0.001, layers: 2, channels: 1 });
+    l.fill(1, [1]); // colour has entered this channel (a channel nothing non-zero entered is skipped)
     const q = l.masses;
     const p = l.weights;
     for (let layer = 0; layer < 2; layer++) {

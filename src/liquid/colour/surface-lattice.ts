@@ -158,6 +158,8 @@ export class SurfaceLattice {
     const w = finiteNonNeg(pPerCell);
     this.p.fill(0);
     this.q.fill(0);
+    this.pNext.fill(0);
+    this.qNext.fill(0);
     this.reserveP = 0;
     this.reserveQ.fill(0);
     this.lo.fill(Number.POSITIVE_INFINITY);
@@ -289,7 +291,7 @@ export class SurfaceLattice {
     const ly = (ly0 / n) * scale;
     for (let s = 0; s < n; s++) {
       this.diffuseField(this.p, this.pNext, 0, lx, lz, ly);
-      for (let k = 0; k < this.channels; k++) this.diffuseField(this.q, this.qNext, k * this.n3, lx, lz, ly);
+      for (let k = 0; k < this.channels; k++) if (this.isLive(k)) this.diffuseField(this.q, this.qNext, k * this.n3, lx, lz, ly);
       this.swap();
     }
     this.lastSubsteps = n;
@@ -357,7 +359,7 @@ export class SurfaceLattice {
     for (let f = 0; f < this.zFaceCount; f++) cFz[f] *= kz;
     for (let s = 0; s < n; s++) {
       this.advectField(this.p, this.pNext, 0);
-      for (let k = 0; k < this.channels; k++) this.advectField(this.q, this.qNext, k * this.n3);
+      for (let k = 0; k < this.channels; k++) if (this.isLive(k)) this.advectField(this.q, this.qNext, k * this.n3);
       this.swap();
     }
     this.lastAdvectSubsteps = n;
@@ -602,6 +604,13 @@ export class SurfaceLattice {
       this.lo[k] = other.lo[k] = lo;
       this.hi[k] = other.hi[k] = hi;
     }
+  }
+
+  /** Whether channel k has ever held anything: a channel every entry had at 0 is 0 in both
+   * buffers everywhere, so diffusion and advection skip it (a container holding 2 of 9
+   * primaries moves 2 fraction fields, not 9). */
+  isLive(k: number): boolean {
+    return !(this.lo[k] >= 0 && this.hi[k] <= 0);
   }
 
   private widenPalette(c: ArrayLike<number>): void {
