@@ -229,8 +229,13 @@ describe('drip and faucet events', () => {
   it('drips at at_s + k·interval with the dropper tip over the target', () => {
     const { exp, c } = compiled('examples/titration-drips.json');
     const drops = c.events.filter((e) => e.kind === 'drop');
-    expect(drops.length).toBe(52);
-    expect(drops.slice(0, 4).map((d) => d.t)).toEqual([1, 1.5, 4, 4.4]);
+    // every drip action yields its drops at at_s + k·interval_s
+    const expected: number[] = [];
+    for (const a of exp.actions) if (a.kind === 'drip') for (let k = 0; k < a.drops; k++) expected.push(a.start + k * a.interval);
+    expected.sort((x, y) => x - y);
+    expect(drops.length).toBe(expected.length);
+    expect(drops.length).toBeGreaterThan(100);
+    for (let k = 0; k < drops.length; k++) expect(drops[k].t).toBeCloseTo(expected[k], 9);
     const flask = container(exp, 'flask');
     const rim = rimCentre(flask.shape, flask.pose.position, flask.pose.quaternion);
     for (const d of drops) {
@@ -242,7 +247,8 @@ describe('drip and faucet events', () => {
       expect(p.clone().sub(d.position).length()).toBeLessThan(1e-12);
     }
     for (let k = 1; k < c.events.length; k++) expect(c.events[k].t).toBeGreaterThanOrEqual(c.events[k - 1].t);
-    expect(poseOf(c, 'base', 40).p).toEqual(exp.droppers[1].pose.position);
+    // after its last drop the dropper goes back to where it rests
+    expect(poseOf(c, 'base', expected[expected.length - 1] + 2).p).toEqual(exp.droppers[1].pose.position);
   });
 
   it('turns the faucet on and off', () => {
