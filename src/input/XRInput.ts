@@ -3,7 +3,7 @@
 // and pours. The trigger (select) squeezes a dropper or the wash bottle. Handedness comes
 // from each controller's `connected` event (getController(0) is not always the left one).
 
-import { type Group, Matrix4, Quaternion, Vector3, type WebXRManager } from 'three';
+import { type Group, Matrix4, type Object3D, Quaternion, Vector3, type WebXRManager, type XRHandSpace } from 'three';
 import { Quat } from '../liquid/math/quat';
 import { Vec3 } from '../liquid/math/vec3';
 import type { DesktopActions } from './DesktopInput';
@@ -16,8 +16,10 @@ interface Hand {
   index: number;
   handedness: 'left' | 'right' | 'none';
   isHand: boolean;
-  /** the space whose pose we follow: the grip for a controller, the hand's root for a hand */
-  space: Group;
+  /** the space whose pose we follow: the grip for a controller, the wrist joint for a hand */
+  space: Object3D;
+  readonly grip: Group;
+  readonly hand: XRHandSpace;
   held: Grabbable | null;
   /** object pose in the hand's frame at the moment of the grab */
   readonly offset: Matrix4;
@@ -26,6 +28,7 @@ interface Hand {
 const _m = new Matrix4();
 const _m2 = new Matrix4();
 const _pos = new Vector3();
+const _pos2 = new Vector3();
 const _quat = new Quaternion();
 const _scale = new Vector3();
 const _p = new Vec3();
@@ -49,13 +52,13 @@ export class XRInput {
       scene.add(grip);
       scene.add(ray);
       scene.add(hand);
-      const h: Hand = { index: i, handedness: 'none', isHand: false, space: grip, held: null, offset: new Matrix4() };
+      const h: Hand = { index: i, handedness: 'none', isHand: false, space: grip, grip, hand, held: null, offset: new Matrix4() };
       this.hands.push(h);
       const onConnected = (e: { data?: XRInputSource }) => {
         if (!e.data) return;
         h.handedness = e.data.handedness;
         h.isHand = !!e.data.hand;
-        h.space = h.isHand ? hand : grip;
+        h.space = grip;
       };
       grip.addEventListener('connected', onConnected as never);
       ray.addEventListener('connected', onConnected as never);
@@ -73,8 +76,22 @@ export class XRInput {
     return this.hands.find((h) => h.handedness === which);
   }
 
+  /** A hand follows its wrist joint (three creates joints on the first tracked frame). */
+  private follow(h: Hand): Object3D {
+    if (h.isHand) h.space = h.hand.joints['wrist'] ?? h.hand;
+    return h.space;
+  }
+
+  /** Where a hand reaches from: between thumb and index tips for a hand, the grip otherwise. */
+  private reachPoint(h: Hand, out: Vector3): Vector3 {
+    const tip = h.isHand ? h.hand.joints['index-finger-tip'] : undefined;
+    const thumb = h.isHand ? h.hand.joints['thumb-tip'] : undefined;
+    if (tip && thumb) return tip.getWorldPosition(out).add(thumb.getWorldPosition(_pos2)).multiplyScalar(0.5);
+    return this.follow(h).getWorldPosition(out);
+  }
+
   private handPoint(h: Hand, out: Vec3): Vec3 {
-    h.space.getWorldPosition(_pos);
+    this.reachPoint(h, _pos);
     return out.set(_pos.x - this.labOffset.x, _pos.y - this.labOffset.y, _pos.z - this.labOffset.z);
   }
 
@@ -86,7 +103,7 @@ export class XRInput {
     g.held = true;
     g.hovering = false;
     // offset = hand⁻¹ · object (both in world)
-    h.space.updateWorldMatrix(true, false);
+    this.follow(h).updateWorldMatrix(true, false);
     this.objectWorld(g, _m2);
     h.offset.copy(_m.copy(h.space.matrixWorld).invert()).multiply(_m2);
   }
@@ -121,7 +138,7 @@ export class XRInput {
     for (const h of this.hands) {
       const g = h.held;
       if (!g) continue;
-      h.space.updateWorldMatrix(true, false);
+      this.follow(h).updateWorldMatrix(true, false);
       _m.multiplyMatrices(h.space.matrixWorld, h.offset).decompose(_pos, _quat, _scale);
       _p.set(_pos.x - this.labOffset.x, _pos.y - this.labOffset.y, _pos.z - this.labOffset.z);
       _q.set(_quat.x, _quat.y, _quat.z, _quat.w);

@@ -99,3 +99,26 @@ export async function vrPour({ context, url, artifacts }) {
   assert(mid.containers['beaker-100'].volume_mL > before.containers['beaker-100'].volume_mL + 15, `the small beaker gained > 15 mL in VR (got ${gained.toFixed(1)})`);
   assert(conserved(after), `totals conserved (drift ${after.totals.drift_mL} mL)`);
 }
+
+export async function vrHandPinchGrabs({ context, url }) {
+  const { page } = await openLab(context, url, '?xr=emulate');
+  await page.evaluate(() => {
+    window.meniscus.xrDevice.primaryInputMode = 'hand';
+  });
+  await page.click('#enter-vr');
+  await page.waitForFunction(() => window.meniscus.xrPresenting(), null, { timeout: 15_000 });
+  const g = await page.evaluate((h) => window.meniscus.worldPoint('beaker-250', h), GRAB_H);
+  await page.evaluate((p) => window.meniscus.xrDevice.hands.right.position.set(p.x, p.y, p.z), g);
+  await page.waitForTimeout(400);
+  // the pinch point sits a few cm from the wrist: move the hand so that it lands on the beaker
+  const hand = await page.evaluate(() => window.meniscus.xrHands().find((h) => h.handedness === 'right'));
+  assert(hand, `a right hand connected (${JSON.stringify(await page.evaluate(() => window.meniscus.xrHands()))})`);
+  await page.evaluate(() => window.meniscus.xrDevice.hands.right.updatePinchValue(1));
+  await page.waitForTimeout(600);
+  const held = await page.evaluate(() => window.meniscus.held());
+  console.log(`     hand pinch: holds ${held}`);
+  assert(held === 'beaker-250', `a pinch grabs the 250 mL beaker (holds ${held})`);
+  await page.evaluate(() => window.meniscus.xrDevice.hands.right.updatePinchValue(0));
+  await page.waitForTimeout(600);
+  assert((await page.evaluate(() => window.meniscus.held())) === null, 'opening the pinch lets go');
+}
