@@ -85,6 +85,18 @@ export class ContainerMixing {
     this.fillUniform(mL, colour);
   }
 
+  /**
+   * Sets both lattices to a uniform mix of the given volume (m³) and per-channel colour
+   * (restoring a saved lab: the container's totals are kept, its local detail is not).
+   */
+  reset(volume_m3: number, colour: ArrayLike<number>): void {
+    this.fillUniform(volume_m3 * ML, colour);
+    this.injected.fill(0);
+    this.extracted.fill(0);
+    this.injectedP = 0;
+    this.extractedP = 0;
+  }
+
   private fillUniform(total_mL: number, colour: ArrayLike<number>): void {
     const mL = total_mL / 2;
     const s = this.surface;

@@ -164,6 +164,20 @@ export class LiquidWorld {
     if (flow !== undefined && flow >= 0 && Number.isFinite(flow)) f.flow = flow;
   }
 
+  /** The taps' state, for snapshots. */
+  faucetStates(): { id: string; on: boolean; flow: number; pending: number }[] {
+    return this.faucets.map((f) => ({ id: f.id, on: f.on, flow: f.flow, pending: f.pending }));
+  }
+
+  /** Restores a tap's state (snapshots); unknown ids are ignored. */
+  setFaucetState(id: string, on: boolean, flow: number, pending: number): void {
+    const f = this.faucets.find((x) => x.id === id);
+    if (!f) return;
+    f.on = on;
+    f.flow = Math.max(0, flow);
+    f.pending = Math.max(0, pending);
+  }
+
   addSink(spec: SinkSpec): void {
     this.sinks.push({ id: spec.id, min: new Vec3().copy(spec.min), max: new Vec3().copy(spec.max) });
   }

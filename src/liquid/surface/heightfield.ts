@@ -257,6 +257,13 @@ export class Heightfield {
     return Math.sqrt(s / (this.activeCount || 1));
   }
 
+  /** Stills the surface: no waves (a restored container starts calm). */
+  calm(): void {
+    this.w.fill(0);
+    this.wPrev.fill(0);
+    this.compose();
+  }
+
   wake(): void {
     this.sleeping = false;
     this.quietTime = 0;

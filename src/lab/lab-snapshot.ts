@@ -1,0 +1,37 @@
+// Saving and restoring a running lab (autosave, reload): the world's conserved state
+// (src/liquid/snapshot.ts) plus a label of the bench it belongs to, so a save from one lesson
+// is never restored onto another. Chemistry is derived from the tracers and re-solved after a
+// restore. Errors name the field.
+
+import { restoreWorld, SnapshotError, snapshotWorld, type WorldSnapshot } from '../liquid/snapshot';
+import type { LiquidWorld } from '../liquid/world';
+import type { LabChemistry } from './lab-chemistry';
+
+export interface LabSnapshot {
+  kind: 'meniscus-lab';
+  /** which bench (lesson id, experiment title, or 'explore') */
+  bench: string;
+  savedAt: string;
+  world: WorldSnapshot;
+}
+
+export function snapshotLab(world: LiquidWorld, bench: string, now = new Date()): LabSnapshot {
+  return { kind: 'meniscus-lab', bench, savedAt: now.toISOString(), world: snapshotWorld(world) };
+}
+
+/** Restores `raw` onto a lab built for `bench`; throws SnapshotError naming the field if it does not fit. */
+export function restoreLab(world: LiquidWorld, chemistry: LabChemistry | null, bench: string, raw: unknown): void {
+  if (typeof raw !== 'object' || raw === null) throw new SnapshotError('(root)', 'expected an object');
+  const o = raw as Record<string, unknown>;
+  if (o.kind !== 'meniscus-lab') throw new SnapshotError('kind', `expected "meniscus-lab"`);
+  if (o.bench !== bench) throw new SnapshotError('bench', `saved for ${JSON.stringify(o.bench)}, this bench is ${JSON.stringify(bench)}`);
+  try {
+    restoreWorld(world, o.world);
+  } catch (e) {
+    if (e instanceof SnapshotError) throw new SnapshotError(`world.${e.path}`, e.message.slice(e.path.length + 2));
+    throw e;
+  }
+  chemistry?.sync();
+}
+
+export { SnapshotError };
