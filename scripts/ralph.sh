@@ -4,6 +4,7 @@
 #   scripts/ralph.sh start DIR PORT   start on 127.0.0.1:PORT, statements and auth under DIR;
 #                                     waits until /whoami answers, prints the pid
 #   scripts/ralph.sh stop DIR         stop the server started for DIR
+# Runs Ralph's app with uvicorn through scripts/ralph_app.py (a workaround for the fs backend).
 # Credentials: user "meniscus", password "meniscus-test" (test-only, written to DIR/auth.json).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -29,8 +30,10 @@ start() {
     "$VENV/bin/ralph" auth -u "$RALPH_USER" -p "$RALPH_PASS" -s all -M "mailto:lrs-admin@example.com" -w >/dev/null
   fi
   export RALPH_BACKENDS__LRS__FS__DEFAULT_DIRECTORY_PATH="$dir/data"
-  # the fs backend writes to DEFAULT_DIRECTORY_PATH; run from DIR so relative paths land there too
-  (cd "$dir" && exec "$VENV/bin/ralph" runserver -b fs --fs-default-directory-path "$dir/data" -h 127.0.0.1 -p "$port" >"$dir/ralph.log" 2>&1) &
+  # Ralph's app under uvicorn directly (one process, no reloader), with the fs backend's
+  # writes made appends: scripts/ralph_app.py explains the workaround.
+  local app_dir=$PWD/scripts
+  (cd "$dir" && exec "$VENV/bin/python" -m uvicorn ralph_app:app --app-dir "$app_dir" --host 127.0.0.1 --port "$port" >"$dir/ralph.log" 2>&1) &
   local pid=$!
   echo "$pid" >"$dir/ralph.pid"
   for _ in $(seq 1 150); do
