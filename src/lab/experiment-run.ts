@@ -11,9 +11,10 @@ import { linearToHex } from '../liquid/math/srgb';
 import { Quat } from '../liquid/math/quat';
 import { Vec3 } from '../liquid/math/vec3';
 import { worldReport, type WorldReport } from '../liquid/report';
-import { LiquidWorld } from '../liquid/world';
-import { LabChemistry } from './lab-chemistry';
-import { PrimaryTable } from './primaries';
+import type { LiquidWorld } from '../liquid/world';
+import { buildLabBench, WATER_PRIMARY } from './lab-builder';
+import type { LabChemistry } from './lab-chemistry';
+import type { PrimaryTable } from './primaries';
 
 export interface RunOptions {
   /** fixed step, s */
@@ -34,7 +35,7 @@ const _zero = new Vec3();
 export class ExperimentRun {
   readonly world: LiquidWorld;
   readonly compiled: CompiledExperiment;
-  readonly primaries = new PrimaryTable();
+  readonly primaries: PrimaryTable;
   readonly chemistry: LabChemistry;
   private nextEvent = 0;
   /** per dropper: tracer concentrations of its drops (per m³) */
@@ -47,27 +48,23 @@ export class ExperimentRun {
     opts: RunOptions = {},
   ) {
     this.compiled = compileExperiment(experiment);
-    const table = this.primaries;
-    for (const c of experiment.containers) this.primaryOf.set(c.id, table.add(c.id, c.contents.parts, c.contents.color));
-    for (const d of experiment.droppers) this.primaryOf.set(d.id, table.add(d.id, [{ solution: d.solution, concM: d.concM, volume: 1e-6 }], d.color));
     const hasFaucet = experiment.actions.some((a) => a.kind === 'faucet');
-    const faucet = hasFaucet ? table.add('faucet', [{ solution: 'water', concM: null, volume: 1e-6 }], null) : -1;
-    const K = table.tracers;
-    this.world = new LiquidWorld({ dt: opts.dt, particleCapacity: opts.particleCapacity ?? 40000, gridN: opts.gridN, tracers: K, latticeChannels: K });
-    for (const c of experiment.containers) {
-      this.world.addContainer({
-        id: c.id,
-        shape: c.shape,
-        position: c.pose.position,
-        orientation: c.pose.quaternion,
-        volume_m3: c.contents.volume,
-        tracer: table.tracerConc(this.primaryOf.get(c.id) ?? -1),
-      });
-    }
-    for (const r of experiment.rods) this.world.addRod({ id: r.id, position: r.pose.position, orientation: r.pose.quaternion, radius: r.radius, length: r.length });
-    for (const d of experiment.droppers) this.dropperConc.set(d.id, table.tracerConc(this.primaryOf.get(d.id) ?? -1));
-    this.world.addFaucet({ id: 'faucet', position: new Vec3(...DEFAULT_FAUCET_POSITION), flow: 0, tracer: table.tracerConc(faucet), on: false });
-    this.chemistry = new LabChemistry(this.world, table);
+    const bench = buildLabBench({
+      containers: experiment.containers.map((c) => ({ id: c.id, shape: c.shape, position: c.pose.position, orientation: c.pose.quaternion, volume_m3: c.contents.volume, parts: c.contents.parts, color: c.contents.color })),
+      droppers: experiment.droppers,
+      rods: experiment.rods.map((r) => ({ id: r.id, position: r.pose.position, orientation: r.pose.quaternion, radius: r.radius, length: r.length })),
+      faucet: { position: new Vec3(...DEFAULT_FAUCET_POSITION), flow: 0 },
+      water: hasFaucet,
+      dt: opts.dt,
+      particleCapacity: opts.particleCapacity ?? 40000,
+      gridN: opts.gridN,
+    });
+    this.world = bench.world;
+    this.primaries = bench.primaries;
+    this.chemistry = bench.chemistry;
+    for (const [id, j] of bench.primaryOf) if (id !== WATER_PRIMARY) this.primaryOf.set(id, j);
+    if (hasFaucet) this.primaryOf.set('faucet', bench.primaryOf.get(WATER_PRIMARY) ?? -1);
+    for (const d of experiment.droppers) this.dropperConc.set(d.id, bench.concOf.get(d.id)!);
   }
 
   get time(): number {
