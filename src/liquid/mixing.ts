@@ -34,6 +34,10 @@ export const SURFACE_LAYERS = 3;
 /** how fast the interior plane's top row and the surface above it equalise, 1/s */
 export const PLANE_COUPLING_RATE = 4;
 const ML = 1e6;
+/** how often a mixing container checks whether it has become even, steps */
+const UNIFORM_CHECK_STEPS = 60;
+/** mixedness above which the colour counts as even (the lattices then sleep) */
+export const UNIFORM_MIXEDNESS = 0.99995;
 
 export class ContainerMixing {
   readonly surface: SurfaceLattice;
@@ -57,6 +61,10 @@ export class ContainerMixing {
   private lastActive = -1;
   private lastRadius = -1;
   private lastLevel = -1;
+  /** every cell holds the same mix (then diffusion and the swirl change nothing and are skipped) */
+  private uniform = false;
+  private readonly uniformC: Float64Array;
+  private sinceCheck = 0;
 
   constructor(grid: Heightfield, profile: RadiusProfile, volume_m3: number, colour: ArrayLike<number>, level: number, channels = COLOUR_CHANNELS) {
     const K = Math.max(COLOUR_CHANNELS, channels | 0);
@@ -66,6 +74,7 @@ export class ContainerMixing {
     this.tmp = new Float64Array(K);
     this.tmp2 = new Float64Array(K);
     this.cellC = new Float64Array(K);
+    this.uniformC = new Float64Array(K);
     this.grid = grid;
     this.profile = profile;
     this.half = (grid.nx * grid.cell) / 2;
@@ -106,6 +115,13 @@ export class ContainerMixing {
     pl.fill(pl.activeCount > 0 ? mL / pl.activeCount : 0, colour);
     if (mL > 0) this.plane.scaleTo(mL);
     if (mL > 0) this.surface.scaleTo(mL);
+    this.uniform = true;
+    for (let k = 0; k < this.channels; k++) this.uniformC[k] = colour[k] ?? 0;
+  }
+
+  /** Whether every cell holds the same mix (a container at rest, filled once, sleeps). */
+  get isUniform(): boolean {
+    return this.uniform;
   }
 
   /** Follows the container's surface mask and level (remask / resize conserve ΣP and ΣQ). */
@@ -133,6 +149,15 @@ export class ContainerMixing {
   inject(x: number, z: number, level: number, volume_m3: number, c: ArrayLike<number>): void {
     const mL = (volume_m3 * ML) / 2;
     if (!(mL > 0)) return;
+    if (this.uniform) {
+      for (let k = 0; k < this.channels; k++) {
+        const v = c[k] ?? 0;
+        if (Math.abs(v - this.uniformC[k]) > 1e-12 * (1 + Math.abs(v))) {
+          this.uniform = false;
+          break;
+        }
+      }
+    }
     const [ix, iz] = this.cellOf(x, z);
     const a = this.surface.inject(ix, iz, 0, mL, c);
     const b = this.plane.inject(x, Math.max(0, level - this.plane.rowHeight * 0.5), mL, c);
@@ -161,6 +186,17 @@ export class ContainerMixing {
 
   /** Diffusion (faster while stirring), surface–plane coupling. */
   step(dt: number, boost: number): void {
+    if (this.uniform) return;
+    // Now and then, see whether the mix has become even; if so, sleep until something arrives.
+    if (++this.sinceCheck >= UNIFORM_CHECK_STEPS) {
+      this.sinceCheck = 0;
+      if (this.mixedness() >= UNIFORM_MIXEDNESS) {
+        const p = this.totalP();
+        for (let k = 0; k < this.channels; k++) this.uniformC[k] = p > 0 ? this.totalQ(k) / p : 0;
+        this.uniform = true;
+        return;
+      }
+    }
     const D = VISUAL_DIFFUSIVITY * boost;
     this.surface.step(dt, D);
     this.plane.step(dt, D);

@@ -249,7 +249,7 @@ export class LiquidWorld {
     this.stepParticles(dt);
     for (const c of this.containers) {
       c.updatePlane();
-      const boost = c.stirring.step(dt, c.level, this.rodFor(c), this.rodRadius, c.volume > 0 ? c.mixing.surface : null);
+      const boost = c.stirring.step(dt, c.level, this.rodFor(c), this.rodRadius, c.volume > 0 && !c.mixing.isUniform ? c.mixing.surface : null);
       c.mixing.step(dt, boost);
       c.surface.step(dt);
       maxSub = Math.max(maxSub, c.surface.lastSubsteps);
