@@ -57,5 +57,20 @@ for (const c of cases) {
   results.push(r);
   if (!json) console.log(`${r.case.padEnd(18)} median ${r.median_ms.toFixed(3).padStart(8)} ms   p95 ${r.p95_ms.toFixed(3).padStart(8)} ms   (${r.frames} frames${r.heap_growth_kB !== undefined ? `, heap ${r.heap_growth_kB} kB` : ''})`);
 }
+// The allocation probe of issue 2: the heap before and after 10⁴ world steps of a pour (after GC).
+if (!only || only === 'alloc-probe') {
+  const gc = (globalThis as { gc?: () => void }).gc;
+  const step = liquidCases[0].setup();
+  for (let i = 0; i < 500; i++) step();
+  gc?.();
+  const h0 = process.memoryUsage().heapUsed;
+  // each frame is 1/90 s ≈ 1.33 steps of 1/120 s: 7500 frames ≈ 10⁴ steps
+  for (let i = 0; i < 7500; i++) step();
+  gc?.();
+  const grown = Math.round((process.memoryUsage().heapUsed - h0) / 1024);
+  const r = { case: 'alloc-probe-10k-steps', median_ms: 0, p95_ms: 0, frames: 7500, heap_growth_kB: grown };
+  results.push(r);
+  if (!json) console.log(`alloc-probe        heap growth over 10⁴ steps of a pour: ${grown} kB${gc ? '' : ' (run with --expose-gc for a clean figure)'}`);
+}
 if (json) console.log(JSON.stringify(results, null, 2));
 else console.log('targets (reported, not asserted): pour-200mL ≤ 0.3 ms; lab-default ≤ 1.0 ms; cost linear in cells and particles; idle nearly free; no heap growth in the step loop');
