@@ -6,3 +6,4 @@ export { Actor, type Cmi5Launch, isCmi5Launch, LAUNCH_PARAMS, LaunchError, parse
 export { Outbox, type OutboxOptions, type OutboxStatus, type XapiStatement } from './Outbox';
 export { isoDuration, PROGRESS_EXT, questionObject, statement, uuid, VERBS, type VerbName } from './statements';
 export { IndexedDbOutboxStore, MemoryOutboxStore, type OutboxStore, type StoredStatement, validStored } from './stores';
+export { findScorm12Api, type Scorm12Api, Scorm12Adapter, scormTime } from './Scorm12Adapter';
