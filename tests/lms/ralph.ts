@@ -25,6 +25,9 @@ export async function freePort(): Promise<number> {
   });
 }
 
+// biome-ignore lint/suspicious/noExplicitAny: statements as the LRS returns them, read loosely by the tests
+export type Stmt = Record<string, any>;
+
 export class Ralph {
   readonly dir = mkdtempSync(join(tmpdir(), 'meniscus-ralph-'));
   constructor(readonly port: number) {}
@@ -47,13 +50,13 @@ export class Ralph {
   }
 
   /** Every statement of a registration, in the order the LRS stored them (Ralph's fs backend ignores `ascending`). */
-  async statements(registration: string): Promise<Record<string, any>[]> {
-    const out: Record<string, any>[] = [];
+  async statements(registration: string): Promise<Stmt[]> {
+    const out: Stmt[] = [];
     let url: string | null = `${this.endpoint}statements?registration=${registration}&ascending=true&limit=100`;
     while (url) {
       const res = await fetch(url, { headers: { Authorization: RALPH_AUTH, 'X-Experience-API-Version': '1.0.3' } });
       if (!res.ok) throw new Error(`GET statements: ${res.status} ${await res.text()}`);
-      const body = (await res.json()) as { statements: Record<string, any>[]; more?: string };
+      const body = (await res.json()) as { statements: Stmt[]; more?: string };
       out.push(...body.statements);
       url = body.more ? new URL(body.more, `http://127.0.0.1:${this.port}`).toString() : null;
     }

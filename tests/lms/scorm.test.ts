@@ -6,7 +6,7 @@ import { mkdirSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { unzipSync } from 'fflate';
-import { Scorm12API } from 'scorm-again/scorm12';
+import { Scorm12API } from 'scorm-again';
 import { describe, expect, it } from 'vitest';
 import { type LabObservation, LessonPlayer } from '../../src/lesson/index';
 import { findScorm12Api, type Scorm12Api, Scorm12Adapter, scormTime } from '../../src/lms/index';
