@@ -37,7 +37,11 @@ start() {
   local pid=$!
   echo "$pid" >"$dir/ralph.pid"
   for _ in $(seq 1 150); do
-    if curl -s -o /dev/null -u "$RALPH_USER:$RALPH_PASS" "http://127.0.0.1:$port/whoami"; then
+    if "$VENV/bin/python" - "$port" <<'PY' 2>/dev/null
+import sys, urllib.request
+urllib.request.urlopen(f"http://127.0.0.1:{sys.argv[1]}/__heartbeat__", timeout=1)
+PY
+    then
       echo "$pid"
       return 0
     fi
