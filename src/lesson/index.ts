@@ -12,3 +12,4 @@ export type { ContainerObservation, LabEvents, LabObservation, LabReportLike } f
 export { type PlayThroughOptions, type PlayThroughResult, playThrough } from './playThrough';
 export { type CheckData, LANGS, type Lang, LessonFile, type LessonFileData, type LocalizedText, type QuestionData, type StepData, type UnknownData } from './schema';
 export { drawUnknown, drawUnknowns, hash32, mulberry32 } from './unknowns';
+export { autosave, clearProgress, IndexedDbKV, type KeyValueStore, MemoryKV, type Restored, restoreProgress } from './autosave';
