@@ -5,3 +5,4 @@ export { drawCurve, type PlotGeometry, plotGeometry } from './curvePlot';
 export { type LessonPanelOptions, mountLessonPanel } from './LessonPanel';
 export { mountLanguageSwitcher } from './LanguageSwitcher';
 export { mountNotebookPanel, type NotebookPanelOptions } from './NotebookPanel';
+export { drawLessonCard, wrap } from './lessonCard';

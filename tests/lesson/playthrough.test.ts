@@ -60,3 +60,21 @@ describe('lesson play-through', () => {
     expect(r.player.state.status).toBe('failed');
   });
 });
+
+describe('LessonSession (the app side)', () => {
+  it('builds the learner bench without the script and checks steps from samples', async () => {
+    const { LessonSession } = await import('../../src/lesson/index');
+    const s = new LessonSession(loadLesson('02-titration.json'), { seed: 'dana' });
+    expect(s.experiment.actions).toEqual([]);
+    expect(s.experiment.containers[0].contents.parts[0].concM).toBe(s.player.unknowns.c_NaOH);
+    const rep = (t: number, v: number, pH: number) => ({ time_s: t, containers: { flask: { volume_mL: v, pH } }, totals: { spilled_mL: 0 } });
+    s.sample(rep(0, 10, 12.9));
+    s.drop(0.5, 'php', 0.05);
+    s.drop(0.9, 'php', 0.05);
+    s.sample(rep(1, 10.1, 12.9));
+    expect(s.player.state.stepIndex).toBe(1);
+    s.sample(rep(20, 22, 3));
+    expect(s.player.state.steps.every((x) => x.done)).toBe(true);
+    expect(s.notebook.titrationCurve('flask').length).toBe(3);
+  });
+});

@@ -88,3 +88,12 @@ describe('notebook panel and language switcher', () => {
     expect(g.points[1]).toEqual([g.plot.left + g.plot.width, g.plot.top + g.plot.height]);
   });
 });
+
+describe('VR lesson card', () => {
+  it('wraps English by words and Japanese by characters', async () => {
+    const { wrap } = await import('../../src/ui/index');
+    const ctx = { measureText: (s: string) => ({ width: s.length * 10 }) as TextMetrics };
+    expect(wrap(ctx, 'Add ten drops of silver nitrate', 100)).toEqual(['Add ten', 'drops of', 'silver', 'nitrate']);
+    expect(wrap(ctx, '硝酸銀水溶液を十滴加えましょう', 50)).toEqual(['硝酸銀水溶', '液を十滴加', 'えましょう']);
+  });
+});
