@@ -14,3 +14,4 @@ export { type CheckData, LANGS, type Lang, LessonFile, type LessonFileData, type
 export { drawUnknown, drawUnknowns, hash32, mulberry32 } from './unknowns';
 export { autosave, clearProgress, IndexedDbKV, type KeyValueStore, MemoryKV, type Restored, restoreProgress } from './autosave';
 export { LessonSession } from './LessonSession';
+export { lessonJsonSchema } from './jsonSchema';

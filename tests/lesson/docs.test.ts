@@ -15,3 +15,11 @@ describe('docs/lessons.md', () => {
     expect(missing).toEqual([]);
   });
 });
+
+describe('docs/lesson.schema.json', () => {
+  it('is up to date with the zod schema (npx tsx scripts/gen-lesson-schema.ts)', async () => {
+    const { lessonJsonSchema } = await import('../../src/lesson/index');
+    const onDisk = JSON.parse(readFileSync(join(import.meta.dirname, '../../docs/lesson.schema.json'), 'utf8'));
+    expect(onDisk).toEqual(JSON.parse(JSON.stringify(lessonJsonSchema())));
+  });
+});
