@@ -66,6 +66,11 @@ export class Container {
   readonly lip: LipPoint = { s: 0, phi: 0 };
   /** upright level of the liquid (volume plus displaced), m above the inside bottom */
   level = 0;
+  /**
+   * The colour (dye optical densities, per m³) that clear liquid arriving here is drawn with —
+   * the experiment file's `inflow_color`, e.g. a reagent shown in its colour. null: none.
+   */
+  inflowDye: Float64Array | null = null;
   /** volume displaced by objects dipped in the liquid (the glass rod), m³ */
   displaced = 0;
   /** outflow over the lip in the last step, m³/s, and the weir head, m */

@@ -514,7 +514,17 @@ export class LiquidWorld {
     const speed = Math.min(3, Math.hypot(P.vx[i], P.vy[i], P.vz[i]));
     const cell = c.surface.cell;
     const kick = (KICK * P.vol[i] * speed) / (cell * cell);
-    c.absorb(P.vol[i], P.tracer, i * this.tracers, lx, lz, kick);
+    const o = i * this.tracers;
+    const inflow = c.inflowDye;
+    if (inflow && P.tracer[o] <= 0 && P.tracer[o + 1] <= 0 && P.tracer[o + 2] <= 0) {
+      // Clear liquid arriving here takes on the container's inflow colour: a counted colour source.
+      for (let k = 0; k < 3; k++) {
+        const q = inflow[k] * P.vol[i];
+        P.tracer[o + k] = q;
+        this.sourcedTracer[k] += q;
+      }
+    }
+    c.absorb(P.vol[i], P.tracer, o, lx, lz, kick);
     P.remove(i);
   }
 
