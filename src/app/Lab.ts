@@ -3,23 +3,23 @@
 // on renderer.setAnimationLoop (so it follows the headset's display rate in XR while the
 // world steps at its own fixed dt through its accumulator).
 
+import type { I18n } from '../i18n/index';
+import { type LabBench, LabClock, labReport, primaryDensities, WATER_PRIMARY } from '../lab/lab-builder';
+import { COLOUR_CHANNELS } from '../liquid/mixing';
 import { Quat } from '../liquid/math/quat';
 import { Vec3 } from '../liquid/math/vec3';
-import { worldReport } from '../liquid/report';
 import type { LiquidWorld } from '../liquid/world';
 import { DesktopInput, type Opening } from '../input/DesktopInput';
 import { Grabbables } from '../input/Grabbables';
 import { OrbitCamera } from '../input/OrbitCamera';
 import { XRInput } from '../input/XRInput';
 import { LabView } from '../view/LabView';
-import { bench, dropperBottle, glassRod, testTubeRack, WASH_NOZZLE, washBottle } from '../view/props';
+import { bench, dropperBottle, glassRod, relabel, testTubeRack, WASH_NOZZLE, washBottle } from '../view/props';
 import { FrameStats } from './FrameStats';
 import { Hud } from './hud';
-import { createLabWorld, PARTICLE_CAPACITY, ROD_REST } from './labWorld';
-import { BENCH, CONTAINERS, DROPPER_STRENGTH, DROPPERS, dyeOf, LAB_OFFSET, ROD, SINK, WASH_BOTTLE } from './layout';
+import { type BenchLayout, createLabBench, PARTICLE_CAPACITY, ROD_REST } from './labWorld';
+import { BENCH, type Label, LAB_OFFSET, ROD, SINK, WASH_BOTTLE } from './layout';
 
-/** One drop, m³ (0.05 mL) */
-const DROP = 5e-8;
 /** wash bottle squirt, m³/s */
 const SQUIRT = 8e-6;
 
@@ -29,6 +29,19 @@ const _q = new Quat();
 
 export class Lab {
   readonly world: LiquidWorld;
+  readonly bench: LabBench;
+  private readonly clock: LabClock;
+  /** what each drop is made of, per dropper (primary densities, for the bottle's colour dot) */
+  private readonly od: Float32Array;
+  private readonly names = new Map<string, Label>();
+  /** called when a dropper releases a drop (lab time s, dropper id, mL): the lesson's event log */
+  onDrop: ((t_s: number, dropper: string, volume_mL: number) => void) | null = null;
+  /** called before each fixed world step (a scripted replay writes its poses here) */
+  beforeStep: (() => void) | null = null;
+  /** called after each frame's world steps (the lesson session samples the lab here) */
+  afterSteps: (() => void) | null = null;
+  /** lab seconds per wall second (a scripted replay runs faster; fixed steps keep the physics the same) */
+  timeScale = 1;
   readonly view: LabView;
   readonly grabbables: Grabbables;
   readonly desktop: DesktopInput;
@@ -43,9 +56,18 @@ export class Lab {
   private firstFrame!: () => void;
   readonly firstFrameDone = new Promise<void>((r) => (this.firstFrame = r));
 
-  constructor(root: HTMLElement, opts: { particles?: 'points' | 'instanced' } = {}) {
-    this.world = createLabWorld();
+  constructor(
+    root: HTMLElement,
+    readonly layout: BenchLayout,
+    readonly i18n: I18n,
+    opts: { particles?: 'points' | 'instanced' } = {},
+  ) {
+    this.bench = createLabBench(layout);
+    this.world = this.bench.world;
+    this.clock = new LabClock(this.bench);
+    this.od = primaryDensities(this.bench.primaries);
     this.view = new LabView({ canvasParent: root, labOffset: LAB_OFFSET, particleCapacity: PARTICLE_CAPACITY, particleRenderer: opts.particles });
+    this.view.particles.setPrimaryDensities(this.od, COLOUR_CHANNELS);
     this.grabbables = new Grabbables(this.world);
     this.buildScene();
     const orbit = new OrbitCamera(this.view.camera, { x: LAB_OFFSET.x + 0.1, y: LAB_OFFSET.y + 0.05, z: LAB_OFFSET.z });
@@ -57,7 +79,8 @@ export class Lab {
       toggleHelp: () => this.hud.toggleHelp(),
       toggleFrameTime: () => this.hud.toggleFrameTime(),
     };
-    this.hud = new Hud(root, actions);
+    this.hud = new Hud(root, actions, i18n);
+    i18n.onChange(() => this.relabel());
     this.desktop = new DesktopInput(this.view, this.grabbables, orbit, actions, () => this.openings());
     this.xr = new XRInput(this.view.renderer.xr, this.grabbables, actions, LAB_OFFSET, this.view.scene);
     this.view.renderer.xr.addEventListener('sessionstart', () => {
@@ -75,21 +98,61 @@ export class Lab {
     const v = this.view;
     v.addStatic(bench(BENCH, SINK.min, SINK.max, SINK.faucet));
     v.addStatic(testTubeRack(0.16, -0.16, 3, 0.04));
+    const t = this.i18n.t;
     for (const c of this.world.containers) {
-      v.addContainer(c);
-      const spec = CONTAINERS.find((s) => s.id === c.id)!;
-      this.grabbables.add({ id: c.id, name: spec.name, kind: 'container', position: c.position.clone(), orientation: c.orientation.clone(), grabHeight: c.shape.profile.height * 0.6 });
+      v.addContainer(c, this.bench.chemistry.container(c.id));
+      const spec = this.layout.containers.find((s) => s.id === c.id)!;
+      this.names.set(c.id, spec.name);
+      this.grabbables.add({ id: c.id, name: this.text(spec.name), kind: 'container', position: c.position.clone(), orientation: c.orientation.clone(), grabHeight: c.shape.profile.height * 0.6 });
     }
-    const rod = glassRod(ROD.length, ROD.radius, ROD.id);
-    v.addProp(ROD.id, rod, true);
-    this.grabbables.add({ id: ROD.id, name: ROD.name, kind: 'rod', position: new Vec3(...ROD.position), orientation: ROD_REST.clone(), grabHeight: ROD.length * 0.5 });
-    for (const d of DROPPERS) {
-      v.addProp(d.id, dropperBottle(d.id, d.name, d.colour), true);
-      this.grabbables.add({ id: d.id, name: d.name, kind: 'dropper', position: new Vec3(...d.position), orientation: new Quat(), grabHeight: 0.06, colour: dyeOf(d.colour, DROPPER_STRENGTH) });
+    const rodId = this.layout.rodId;
+    v.addProp(rodId, glassRod(ROD.length, ROD.radius, rodId), true);
+    this.names.set(rodId, ROD.name);
+    this.grabbables.add({ id: rodId, name: this.text(ROD.name), kind: 'rod', position: new Vec3(...ROD.position), orientation: ROD_REST.clone(), grabHeight: ROD.length * 0.5 });
+    for (const d of this.layout.droppers) {
+      const j = this.bench.primaryOf.get(d.id) ?? -1;
+      const rgb = j < 0 ? [1, 1, 1] : [0, 1, 2].map((k) => Math.exp(-this.od[3 * j + k]));
+      const [name, sub] = this.dropperLabel(d.id);
+      v.addProp(d.id, dropperBottle(d.id, name, sub, rgb), true);
+      this.grabbables.add({ id: d.id, name: sub ? `${name} ${sub}` : name, kind: 'dropper', position: d.position.clone(), orientation: new Quat(), grabHeight: 0.06, colour: this.bench.concOf.get(d.id)! });
     }
-    v.addProp(WASH_BOTTLE.id, washBottle(WASH_BOTTLE.id), true);
-    this.grabbables.add({ id: WASH_BOTTLE.id, name: WASH_BOTTLE.name, kind: 'wash', position: new Vec3(...WASH_BOTTLE.position), orientation: new Quat(), grabHeight: 0.08, colour: dyeOf(WASH_BOTTLE.colour) });
+    this.names.set(WASH_BOTTLE.id, WASH_BOTTLE.name);
+    v.addProp(WASH_BOTTLE.id, washBottle(WASH_BOTTLE.id, t('reagent.water'), t('glass.washBottleShort')), true);
+    this.grabbables.add({ id: WASH_BOTTLE.id, name: this.text(WASH_BOTTLE.name), kind: 'wash', position: new Vec3(...WASH_BOTTLE.position), orientation: new Quat(), grabHeight: 0.08, colour: this.bench.concOf.get(WATER_PRIMARY)! });
     this.syncProps();
+  }
+
+  /** A dropper bottle's label: the reagent's name and its concentration. */
+  private dropperLabel(id: string): [string, string] {
+    const d = this.layout.droppers.find((x) => x.id === id)!;
+    const name = this.i18n.t(`reagent.${d.solution}`, { defaultValue: d.solution });
+    return [name, d.concM !== null ? this.i18n.t('reagent.conc', { c: d.concM }) : ''];
+  }
+
+  /** A label in the current language (a `kind` value is itself a locale key). */
+  private text(l: Label): string {
+    const v = l.values ? Object.fromEntries(Object.entries(l.values).map(([k, x]) => [k, k === 'kind' ? this.i18n.t(String(x)) : x])) : undefined;
+    return this.i18n.t(l.key, v);
+  }
+
+  /** The display name of an object in the current language. */
+  nameOf(id: string): string {
+    return this.grabbables.get(id)?.name ?? id;
+  }
+
+  /** After a language switch: names, bottle labels and the HUD in the new language. */
+  private relabel(): void {
+    const t = this.i18n.t;
+    for (const g of this.grabbables.all()) {
+      const n = this.names.get(g.id);
+      if (g.kind === 'dropper') {
+        const [name, sub] = this.dropperLabel(g.id);
+        g.name = sub ? `${name} ${sub}` : name;
+        relabel(this.view.props.get(g.id)!, name, sub);
+      } else if (n) g.name = this.text(n);
+    }
+    relabel(this.view.props.get(WASH_BOTTLE.id)!, t('reagent.water'), t('glass.washBottleShort'));
+    this.hud.relabel();
   }
 
   /** The openings of upright containers, for the rod and the hanging droppers. */
@@ -108,7 +171,17 @@ export class Lab {
     const g = this.grabbables.get(id);
     if (!g?.colour) return;
     g.orientation.rotate(_w.set(0, -0.004, 0), _v).add(g.position);
-    this.world.emit(_v, _w.set(0, -0.3, 0), DROP, g.colour);
+    const volume = this.layout.droppers.find((d) => d.id === id)?.dropVolume ?? 5e-8;
+    this.world.emit(_v, _w.set(0, -0.3, 0), volume, g.colour);
+    this.onDrop?.(this.world.time, id, volume * 1e6);
+  }
+
+  /** A drop released at a model point (a scripted replay's drip), through the same emit and event log. */
+  dropAt(id: string, position: Readonly<Vec3>, volume_m3: number): void {
+    const conc = this.bench.concOf.get(id);
+    if (!conc) return;
+    this.world.emit(position, _w.set(0, -0.3, 0), volume_m3, conc);
+    this.onDrop?.(this.world.time, id, volume_m3 * 1e6);
   }
 
   private squeeze(id: string, on: boolean): void {
@@ -157,7 +230,8 @@ export class Lab {
     else this.desktop.update(dt);
     this.squirt(dt);
     const a0 = performance.now();
-    this.stats.steps.push(this.world.advance(dt));
+    this.stats.steps.push(this.clock.advance(dt * this.timeScale, this.beforeStep ?? undefined, 0.1 * this.timeScale));
+    this.afterSteps?.();
     const a1 = performance.now();
     this.syncProps();
     this.view.sync(this.world.particles);
@@ -184,17 +258,26 @@ export class Lab {
   private updateHud(): void {
     const id = this.desktop.held?.id ?? this.xr.hands.find((h) => h.held)?.held?.id ?? this.desktop.hovered;
     const g = id ? this.grabbables.get(id) : undefined;
+    const t = this.i18n.t;
     if (!g) this.hud.setInfo('');
-    else if (g.kind === 'container') this.hud.setInfo(`${g.name} — ${(this.world.container(g.id).volume * 1e6).toFixed(1)} mL`);
-    else this.hud.setInfo(g.name);
+    else if (g.kind === 'container') {
+      const c = this.world.container(g.id);
+      const volume = (c.volume * 1e6).toFixed(1);
+      const sp = this.bench.chemistry.container(g.id).speciation;
+      const pH = c.volume > 5e-8 && sp.converged && Number.isFinite(sp.pH) ? sp.pH.toFixed(2) : null;
+      this.hud.setInfo(pH ? t('app.volumePH', { name: g.name, volume, pH }) : t('app.volume', { name: g.name, volume }));
+    } else this.hud.setInfo(g.name);
     if (this.hud.frameTimeVisible && this.stats.frames % 15 === 0) {
       const s = this.stats.summary();
-      this.hud.setFrameTime(`sim+JS ${s.js_ms_median.toFixed(2)} ms (p95 ${s.js_ms_p95.toFixed(2)})\nframe ${s.frame_ms_median.toFixed(1)} ms  ${(1000 / Math.max(1, s.frame_ms_median)).toFixed(0)} fps\nparticles ${this.world.particles.count}`);
+      this.hud.setFrameTime(
+        t('app.frameTime', { js: s.js_ms_median.toFixed(2), p95: s.js_ms_p95.toFixed(2), frame: s.frame_ms_median.toFixed(1), fps: (1000 / Math.max(1, s.frame_ms_median)).toFixed(0), particles: this.world.particles.count }),
+      );
     }
   }
 
+  /** The world's report with each container's chemistry (pH, species, solids, colour, turbidity). */
   report() {
-    return worldReport(this.world);
+    return labReport(this.world, this.bench.chemistry);
   }
 
   /** Grab-point pose helpers for tests and HUD anchors: a model point to client pixels. */

@@ -1,25 +1,16 @@
-// The HUD: the name and volume of the hovered or held container, a help overlay and a
+// The HUD: the name, volume and pH of the hovered or held container, a help overlay and a
 // frame-time overlay. Built with createElement/textContent only (no innerHTML), styled by CSS.
+// Every string is a locale key (src/i18n); relabel() redraws them after a language switch.
+
+import type { I18n } from '../i18n/index';
 
 export interface HudActions {
   reset(): void;
   toggleFaucet(): void;
 }
 
-const HELP: readonly [string, string][] = [
-  ['Drag', 'pick up and move glassware'],
-  ['Wheel / Q E / right-drag', 'tilt the held glass to pour'],
-  ['R', 'turn the pouring direction'],
-  ['Drag the rod in circles', 'stir inside a beaker'],
-  ['Click a dropper / Space', 'add a drop (hold it over a glass)'],
-  ['Space (wash bottle)', 'squirt water'],
-  ['T', 'faucet on / off (hold a glass under it)'],
-  ['Drag empty space / wheel', 'orbit / zoom the camera'],
-  ['Backspace', 'reset the bench'],
-  ['H', 'this help'],
-  ['F', 'frame-time overlay'],
-  ['Touch', 'one finger drags, a second finger tilts'],
-];
+/** help rows: locale keys hud.help.<id>.key / .action */
+const HELP = ['drag', 'tilt', 'turn', 'stir', 'drop', 'wash', 'faucet', 'camera', 'reset', 'help', 'frameTime', 'touch'] as const;
 
 function el<K extends keyof HTMLElementTagNameMap>(tag: K, cls: string, text = ''): HTMLElementTagNameMap[K] {
   const e = document.createElement(tag);
@@ -35,27 +26,43 @@ export class Hud {
   private readonly perf = el('pre', 'hud-perf hidden');
   readonly toolbar = el('div', 'hud-toolbar');
 
-  constructor(parent: HTMLElement, actions: HudActions & { toggleHelp?: () => void }) {
-    const title = el('h2', 'hud-help-title', 'Meniscus — controls');
-    this.help.appendChild(title);
-    const list = el('dl', 'hud-help-list');
-    for (const [k, v] of HELP) {
-      list.appendChild(el('dt', '', k));
-      list.appendChild(el('dd', '', v));
-    }
-    this.help.appendChild(list);
-    const mk = (label: string, id: string, f: () => void) => {
-      const b = el('button', 'hud-button', label);
-      b.id = id;
-      b.addEventListener('click', f);
-      this.toolbar.appendChild(b);
-    };
-    mk('Reset bench', 'reset', () => actions.reset());
-    mk('Faucet', 'faucet', () => actions.toggleFaucet());
-    mk('Help', 'help', () => this.toggleHelp());
-    mk('Frame time', 'perf', () => this.toggleFrameTime());
+  private readonly buttons: [HTMLButtonElement, string][] = [];
+
+  constructor(
+    parent: HTMLElement,
+    actions: HudActions & { toggleHelp?: () => void },
+    private readonly i18n: I18n,
+  ) {
+    const button = (key: string, id: string, f: () => void) => this.addButton(key, id, f);
+    button('hud.button.reset', 'reset', () => actions.reset());
+    button('hud.button.faucet', 'faucet', () => actions.toggleFaucet());
+    button('hud.button.help', 'help', () => this.toggleHelp());
+    button('hud.button.frameTime', 'perf', () => this.toggleFrameTime());
     this.root.append(this.info, this.toolbar, this.help, this.perf);
     parent.appendChild(this.root);
+    this.relabel();
+  }
+
+  /** A toolbar button labelled by a locale key (redrawn on a language switch). */
+  addButton(key: string, id: string, f: () => void): HTMLButtonElement {
+    const b = el('button', 'hud-button', this.i18n.t(key));
+    b.id = id;
+    b.addEventListener('click', f);
+    this.toolbar.appendChild(b);
+    this.buttons.push([b, key]);
+    return b;
+  }
+
+  /** Every string in the current language. */
+  relabel(): void {
+    const t = this.i18n.t;
+    for (const [b, key] of this.buttons) b.textContent = t(key);
+    const list = el('dl', 'hud-help-list');
+    for (const k of HELP) {
+      list.appendChild(el('dt', '', t(`hud.help.${k}.key`)));
+      list.appendChild(el('dd', '', t(`hud.help.${k}.action`)));
+    }
+    this.help.replaceChildren(el('h2', 'hud-help-title', t('hud.helpTitle')), list);
   }
 
   toggleHelp(): void {

@@ -1,64 +1,100 @@
 // Where everything sits on the bench, in model coordinates (SI metres; y up; the bench top
 // is model y = 0, x to the learner's right, +z toward the learner). The view puts the whole
 // lab group at LAB_OFFSET in the three.js scene, so the bench top stands 0.9 m above a
-// `local-floor` origin, 0.5 m in front of it. Colours here are what the liquid looks like
-// (linear-RGB transmittance); the model carries them as dye optical densities (dye.ts), see
-// dyeOf() below.
+// `local-floor` origin, 0.5 m in front of it. Liquids are stockroom solutions: their colours
+// come from the chemistry (src/lab). Names are locale keys (src/i18n), resolved when shown.
 
 import type { PresetName } from '../liquid/geometry/shape';
 
 export const LAB_OFFSET = { x: 0, y: 0.9, z: -0.5 } as const;
 
+/** A piece of text shown to the learner: a locale key and its values (i18n at display time). */
+export interface Label {
+  key: string;
+  values?: Record<string, string | number>;
+}
+
+/** What a container or dropper holds: stockroom solutions (mol/L, null: the stockroom's) and volumes, mL. */
+export interface ContentsPart {
+  solution: string;
+  concM: number | null;
+  volume_mL: number;
+}
+
 export interface ContainerSpec {
   id: string;
-  name: string;
+  name: Label;
   preset: PresetName;
   position: [number, number, number];
   volume_mL: number;
-  /** linear RGB */
-  colour: [number, number, number];
+  contents: readonly ContentsPart[];
   /** surface grid cells across the diameter (default: the world's). Narrow glass gets fewer:
    * tiny cells make the colour lattices' explicit diffusion take many sub-steps per step. */
   gridN?: number;
 }
 
-const WATER: [number, number, number] = [0.93, 0.97, 1.0];
+const water = (volume_mL: number): ContentsPart[] => (volume_mL > 0 ? [{ solution: 'water', concM: null, volume_mL }] : []);
 
-/** linear-RGB transmittance → dye optical densities per channel (liquid/dye.ts), × strength */
-export function dyeOf(rgb: readonly number[], strength = 1): [number, number, number] {
-  const a = (c: number) => -Math.log(Math.max(1e-3, Math.min(1, c))) * strength;
-  return [a(rgb[0]), a(rgb[1]), a(rgb[2])];
-}
-
-/** a dropper's dye is concentrated: one 0.05 mL drop visibly tints 30 mL */
-export const DROPPER_STRENGTH = 60;
-
+/** The free-exploration bench: real stockroom solutions (colours come from their chemistry). */
 export const CONTAINERS: readonly ContainerSpec[] = [
-  { id: 'beaker-250', name: 'Beaker 250 mL', preset: 'beaker-250', position: [-0.16, 0, 0.06], volume_mL: 150, colour: [0.05, 0.18, 0.75] },
-  { id: 'beaker-100', name: 'Beaker 100 mL', preset: 'beaker-100', position: [0.02, 0, 0.08], volume_mL: 30, colour: [0.85, 0.75, 0.08] },
-  { id: 'flask', name: 'Erlenmeyer 250 mL', preset: 'erlenmeyer-250', position: [-0.36, 0, -0.04], volume_mL: 100, colour: [0.75, 0.08, 0.3] },
-  { id: 'cylinder', name: 'Graduated cylinder 100 mL', preset: 'graduated-cylinder-100', position: [0.3, 0, -0.02], volume_mL: 40, colour: WATER, gridN: 14 },
-  { id: 'tube-1', name: 'Test tube 1', preset: 'test-tube', position: [0.12, 0.012, -0.16], volume_mL: 8, colour: [0.1, 0.6, 0.15], gridN: 10 },
-  { id: 'tube-2', name: 'Test tube 2', preset: 'test-tube', position: [0.16, 0.012, -0.16], volume_mL: 5, colour: WATER, gridN: 10 },
-  { id: 'tube-3', name: 'Test tube 3', preset: 'test-tube', position: [0.2, 0.012, -0.16], volume_mL: 0, colour: WATER, gridN: 10 },
-  { id: 'waste', name: 'Waste beaker 600 mL', preset: 'beaker-600', position: [-0.56, 0, 0.1], volume_mL: 0, colour: WATER },
+  { id: 'beaker-250', name: { key: 'glass.beaker250' }, preset: 'beaker-250', position: [-0.16, 0, 0.06], volume_mL: 150, contents: [{ solution: 'CuSO4', concM: 0.5, volume_mL: 150 }] },
+  {
+    id: 'beaker-100',
+    name: { key: 'glass.beaker100' },
+    preset: 'beaker-100',
+    position: [0.02, 0, 0.08],
+    volume_mL: 30,
+    contents: [
+      { solution: 'HCl', concM: 1e-4, volume_mL: 29.5 },
+      { solution: 'phenolphthalein', concM: null, volume_mL: 0.5 },
+    ],
+  },
+  { id: 'flask', name: { key: 'glass.flask' }, preset: 'erlenmeyer-250', position: [-0.36, 0, -0.04], volume_mL: 100, contents: [{ solution: 'FeCl3', concM: 0.02, volume_mL: 100 }] },
+  { id: 'cylinder', name: { key: 'glass.cylinder' }, preset: 'graduated-cylinder-100', position: [0.3, 0, -0.02], volume_mL: 40, contents: water(40), gridN: 14 },
+  { id: 'tube-1', name: { key: 'glass.testTube', values: { n: 1 } }, preset: 'test-tube', position: [0.12, 0.012, -0.16], volume_mL: 8, contents: [{ solution: 'NaCl', concM: 0.1, volume_mL: 8 }], gridN: 10 },
+  { id: 'tube-2', name: { key: 'glass.testTube', values: { n: 2 } }, preset: 'test-tube', position: [0.16, 0.012, -0.16], volume_mL: 5, contents: water(5), gridN: 10 },
+  { id: 'tube-3', name: { key: 'glass.testTube', values: { n: 3 } }, preset: 'test-tube', position: [0.2, 0.012, -0.16], volume_mL: 0, contents: [], gridN: 10 },
+  { id: 'waste', name: { key: 'glass.waste' }, preset: 'beaker-600', position: [-0.56, 0, 0.1], volume_mL: 0, contents: [] },
 ];
 
 export interface DropperSpec {
   id: string;
-  name: string;
   position: [number, number, number];
-  colour: [number, number, number];
+  solution: string;
+  /** mol/L; null: the stockroom's */
+  concM: number | null;
+  /** one drop, mL */
+  drop_mL: number;
+}
+
+/** The back row of dropper bottles, left to right. */
+export function dropperRow(i: number): [number, number, number] {
+  return [-0.27 + 0.055 * i, 0, -0.2];
 }
 
 export const DROPPERS: readonly DropperSpec[] = [
-  { id: 'dropper-red', name: 'Red dye', position: [-0.02, 0, -0.18], colour: [0.8, 0.02, 0.02] },
-  { id: 'dropper-blue', name: 'Blue dye', position: [0.03, 0, -0.2], colour: [0.02, 0.05, 0.8] },
-];
+  { id: 'dropper-php', solution: 'phenolphthalein', concM: null },
+  { id: 'dropper-naoh', solution: 'NaOH', concM: 0.1 },
+  { id: 'dropper-hcl', solution: 'HCl', concM: 0.1 },
+  { id: 'dropper-btb', solution: 'BTB', concM: null },
+  { id: 'dropper-agno3', solution: 'AgNO3', concM: 0.1 },
+  { id: 'dropper-nh3', solution: 'NH3', concM: 1 },
+].map((d, i) => ({ ...d, position: dropperRow(i), drop_mL: 0.05 }));
 
-export const ROD = { id: 'rod', name: 'Glass rod', length: 0.25, radius: 0.003, position: [0.05, 0.003, 0.24] as [number, number, number] };
+/** Display names of glassware presets (lesson benches name their glass by its kind and id). */
+export const PRESET_LABEL: Readonly<Record<string, string>> = {
+  'beaker-250': 'glass.beaker250',
+  'beaker-100': 'glass.beaker100',
+  'beaker-600': 'glass.beaker600',
+  'erlenmeyer-250': 'glass.flask',
+  'graduated-cylinder-100': 'glass.cylinder',
+  'test-tube': 'glass.testTubePlain',
+  'cylinder-70': 'glass.jar',
+};
 
-export const WASH_BOTTLE = { id: 'wash-bottle', name: 'Wash bottle (water)', position: [-0.6, 0, -0.18] as [number, number, number], colour: WATER };
+export const ROD = { id: 'rod', name: { key: 'glass.rod' } as Label, length: 0.25, radius: 0.003, position: [0.05, 0.003, 0.24] as [number, number, number] };
+
+export const WASH_BOTTLE = { id: 'wash-bottle', name: { key: 'glass.washBottle' } as Label, position: [-0.6, 0, -0.18] as [number, number, number] };
 
 /** The sink basin beside the bench and the faucet above it. */
 export const SINK = {

@@ -4,7 +4,7 @@
 
 import './style.css';
 import { vrButton } from '../input/vrButton';
-import { Lab } from './Lab';
+import { createLabApp, pageI18n } from './labApp';
 import { parseParams } from './params';
 import { installHook } from './testHook';
 
@@ -18,11 +18,11 @@ async function boot(): Promise<void> {
     xrDevice = device;
   }
   const root = document.getElementById('app')!;
-  const lab = new Lab(root, { particles: params.particles });
+  const { lab, session } = createLabApp(root, { particles: params.particles, search: location.search });
   if (params.stress > 0) lab.stressFaucet(params.stress);
-  lab.hud.toolbar.appendChild(vrButton(lab.view.renderer, () => undefined));
+  lab.hud.toolbar.appendChild(vrButton(lab.view.renderer, () => undefined, lab.i18n));
   if (params.perf) lab.hud.toggleFrameTime();
-  installHook(lab, lab.firstFrameDone, xrDevice);
+  installHook(lab, lab.firstFrameDone, xrDevice, session);
   lab.start();
 }
 
@@ -30,6 +30,6 @@ boot().catch((err) => {
   console.error('Meniscus failed to start', err);
   const msg = document.createElement('p');
   msg.className = 'fatal';
-  msg.textContent = `The lab could not start: ${err instanceof Error ? err.message : String(err)}`;
+  msg.textContent = pageI18n(location.search).t('app.startFailed', { message: err instanceof Error ? err.message : String(err) });
   document.body.appendChild(msg);
 });

@@ -4,6 +4,7 @@
 
 import { Vector3 } from 'three';
 import type { Lab } from './Lab';
+import type { LessonSession } from './LessonSession';
 
 export interface MeniscusHook {
   readonly ready: Promise<void>;
@@ -22,6 +23,14 @@ export interface MeniscusHook {
   held(): string | null;
   particles(): number;
   xrPresenting(): boolean;
+  /** the lesson player's state (null: free exploration) */
+  lesson(): unknown;
+  /** the lab notebook's entries */
+  notebook(): unknown[];
+  /** what the VR lesson board shows and where its buttons are (scene m), or null */
+  board(): unknown;
+  /** the current UI language */
+  language(): string;
   readonly xrDevice?: unknown;
 }
 
@@ -31,7 +40,7 @@ declare global {
   }
 }
 
-export function installHook(lab: Lab | null, ready: Promise<void>, xrDevice: unknown): void {
+export function installHook(lab: Lab | null, ready: Promise<void>, xrDevice: unknown, session: LessonSession | null = null): void {
   const hook: MeniscusHook = {
     ready,
     report: () => lab!.report(),
@@ -52,6 +61,10 @@ export function installHook(lab: Lab | null, ready: Promise<void>, xrDevice: unk
     held: () => lab!.desktop.held?.id ?? lab!.xr.hands.find((h) => h.held)?.held?.id ?? null,
     particles: () => lab!.world.particles.count,
     xrPresenting: () => lab!.view.renderer.xr.isPresenting,
+    lesson: () => (session?.player ? JSON.parse(JSON.stringify(session.player.state)) : null),
+    notebook: () => JSON.parse(JSON.stringify(session?.notebook.entries ?? [])),
+    board: () => session?.boardState() ?? null,
+    language: () => lab!.i18n.language,
     xrDevice: xrDevice ?? undefined,
   };
   Object.defineProperty(window, 'meniscus', { value: Object.freeze(hook), writable: false, configurable: false });

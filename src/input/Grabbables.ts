@@ -9,7 +9,8 @@ export type GrabKind = 'container' | 'rod' | 'dropper' | 'wash';
 
 export interface Grabbable {
   readonly id: string;
-  readonly name: string;
+  /** display name in the current language (the app rewrites it on a language switch) */
+  name: string;
   readonly kind: GrabKind;
   readonly position: Vec3;
   readonly orientation: Quat;
@@ -18,8 +19,8 @@ export interface Grabbable {
   readonly restOrientation: Quat;
   /** the grab point above the pose origin, along the object's axis, m */
   readonly grabHeight: number;
-  /** tracer concentrations of what it dispenses (droppers, wash bottle): dye optical densities */
-  readonly colour?: readonly [number, number, number];
+  /** tracer concentrations (per m³) of what it dispenses (droppers, wash bottle): dye densities, then primary volume fractions */
+  readonly colour?: ArrayLike<number>;
   held: boolean;
   /** a dropper or wash bottle left hanging over a container, instead of set on the bench */
   hovering: boolean;

@@ -36,6 +36,13 @@ const _q = new Quat();
 
 export class XRInput {
   readonly hands: Hand[] = [];
+  /** each hand's target-ray space (pointing at in-scene panels) */
+  private readonly rays: Object3D[] = [];
+  /**
+   * A trigger with nothing held points: called with the controller's ray in scene coordinates;
+   * returns true when it hit something (the lesson board). Set by the app.
+   */
+  pointer: ((origin: Vector3, dir: Vector3) => boolean) | null = null;
 
   constructor(
     xr: WebXRManager,
@@ -54,6 +61,7 @@ export class XRInput {
       scene.add(hand);
       const h: Hand = { index: i, handedness: 'none', isHand: false, space: grip, grip, hand, held: null, offset: new Matrix4() };
       this.hands.push(h);
+      this.rays.push(ray);
       const onConnected = (e: { data?: XRInputSource }) => {
         if (!e.data) return;
         h.handedness = e.data.handedness;
@@ -128,7 +136,16 @@ export class XRInput {
 
   private trigger(h: Hand, on: boolean): void {
     const g = h.held;
-    if (!g) return;
+    if (!g) {
+      if (on && this.pointer) {
+        const ray = this.rays[h.index];
+        ray.updateWorldMatrix(true, false);
+        ray.getWorldPosition(_pos);
+        _pos2.set(0, 0, -1).transformDirection(ray.matrixWorld);
+        this.pointer(_pos, _pos2);
+      }
+      return;
+    }
     if (g.kind === 'dropper' && on) this.actions.drop(g.id);
     else if (g.kind === 'wash') this.actions.squeeze(g.id, on);
   }

@@ -2,15 +2,23 @@
 // Styled by the app's CSS (class names only; no inline style), so it runs under a strict CSP.
 
 import type { WebGLRenderer } from 'three';
+import type { I18n } from '../i18n/index';
 
 export const SESSION_INIT: XRSessionInit = { optionalFeatures: ['local-floor', 'bounded-floor', 'hand-tracking'] };
 
-export function vrButton(renderer: WebGLRenderer, onSession: (s: XRSession | null) => void): HTMLButtonElement {
+export function vrButton(renderer: WebGLRenderer, onSession: (s: XRSession | null) => void, i18n: I18n): HTMLButtonElement {
   const b = document.createElement('button');
   b.id = 'enter-vr';
   b.className = 'vr-button';
   b.disabled = true;
-  b.textContent = 'VR not available';
+  // the button's state as a locale key (vr.*), redrawn on a language switch
+  let state = 'unavailable';
+  const show = (k: string) => {
+    state = k;
+    b.textContent = i18n.t(`vr.${k}`);
+  };
+  show('unavailable');
+  i18n.onChange(() => show(state));
   let session: XRSession | null = null;
   const xr = navigator.xr;
   if (!xr) return b;
@@ -18,7 +26,7 @@ export function vrButton(renderer: WebGLRenderer, onSession: (s: XRSession | nul
     .then((ok) => {
       if (!ok) return;
       b.disabled = false;
-      b.textContent = 'Enter VR';
+      show('enter');
     })
     .catch(() => undefined);
   b.addEventListener('click', async () => {
@@ -31,14 +39,14 @@ export function vrButton(renderer: WebGLRenderer, onSession: (s: XRSession | nul
       session = s;
       s.addEventListener('end', () => {
         session = null;
-        b.textContent = 'Enter VR';
+        show('enter');
         onSession(null);
       });
       await renderer.xr.setSession(s);
-      b.textContent = 'Exit VR';
+      show('exit');
       onSession(s);
     } catch (err) {
-      b.textContent = 'VR failed';
+      show('failed');
       console.warn('VR session failed', err);
     }
   });

@@ -9,6 +9,8 @@ import { speciationColourInto, Speciator } from '../chem/index';
 import type { ContainerShape } from '../liquid/geometry/shape';
 import type { Quat } from '../liquid/math/quat';
 import type { Vec3 } from '../liquid/math/vec3';
+import { linearToHex } from '../liquid/math/srgb';
+import { type WorldReport, worldReport } from '../liquid/report';
 import { LiquidWorld, MAX_FRAME_DT } from '../liquid/world';
 import { LabChemistry } from './lab-chemistry';
 import { type PrimaryPart, PrimaryTable } from './primaries';
@@ -113,11 +115,11 @@ export class LabClock {
   private accumulator = 0;
   constructor(readonly bench: Pick<LabBench, 'world' | 'chemistry'>) {}
 
-  /** Returns the steps taken. */
-  advance(frameDt: number, beforeStep?: () => void): number {
+  /** Returns the steps taken. `maxDt` caps one frame's advance (a hidden tab never takes a giant step). */
+  advance(frameDt: number, beforeStep?: () => void, maxDt = MAX_FRAME_DT): number {
     if (!(frameDt > 0)) return 0;
     const w = this.bench.world;
-    this.accumulator += Math.min(frameDt, MAX_FRAME_DT);
+    this.accumulator += Math.min(frameDt, maxDt);
     let n = 0;
     while (this.accumulator >= w.dt) {
       beforeStep?.();
@@ -128,4 +130,18 @@ export class LabClock {
     }
     return n;
   }
+}
+
+/** The world's report plus, per container, issue 5's chemistry: pH, species_mol_L, solids_mg, ionic_strength, color, turbidity. */
+export function labReport(world: LiquidWorld, chemistry: LabChemistry): WorldReport {
+  chemistry.sync();
+  const r = worldReport(world);
+  for (const cc of chemistry.containers) {
+    const rep = r.containers[cc.container.id];
+    const chem = cc.report();
+    const rgb = chem.color_linear as number[];
+    Object.assign(rep, chem, { color: linearToHex(rgb[0], rgb[1], rgb[2]) });
+    delete (rep as Record<string, unknown>).color_linear;
+  }
+  return r;
 }

@@ -2,12 +2,12 @@
 // surface plane in its fragment shader) and the surface grid, in one group that follows the
 // container's pose. sync() reads the model; it allocates nothing.
 
-import { type BufferGeometry, Color, Group, Mesh, type ShaderMaterial, Vector3, type Vector4 } from 'three';
+import { type BufferGeometry, Color, CylinderGeometry, Group, Mesh, MeshLambertMaterial, type ShaderMaterial, Vector3, type Vector4 } from 'three';
 import { dyeToLinear } from '../liquid/dye';
 import { cavityGeometry, glassGeometry } from './glassGeometry';
 import { LiquidColours } from './LiquidColours';
 import { glassMaterial, liquidBodyMaterial } from './materials';
-import type { ContainerView } from './modelTypes';
+import type { ChemistryView, ContainerView } from './modelTypes';
 import { SurfaceMesh } from './SurfaceMesh';
 
 /** Less than this is drawn as an empty glass, m³ (0.05 mL). */
@@ -21,6 +21,14 @@ export function liquidOpacity(t: Readonly<Color>): number {
   return Math.min(0.94, 0.3 + 0.75 * (1 - Math.min(t.r, t.g, t.b)));
 }
 
+/** A suspended precipitate clouds the liquid: opacity rises with the chemistry's turbidity. */
+export function turbidOpacity(clear: number, turbidity: number): number {
+  return Math.max(clear, Math.min(0.96, 0.3 + 0.66 * Math.min(1, turbidity)));
+}
+
+/** settled precipitate layer drawn at the bottom, m */
+const SEDIMENT_H = 0.0025;
+
 export class ContainerMesh {
   readonly group = new Group();
   readonly glass: Mesh<BufferGeometry, ShaderMaterial>;
@@ -28,15 +36,24 @@ export class ContainerMesh {
   private readonly surface: SurfaceMesh;
   private readonly colour = new Color();
   private readonly colours: LiquidColours | null;
+  private readonly sediment: Mesh<CylinderGeometry, MeshLambertMaterial>;
 
-  constructor(readonly container: ContainerView) {
+  constructor(
+    readonly container: ContainerView,
+    private readonly chemistry: ChemistryView | null = null,
+  ) {
     const shape = container.shape;
     this.glass = new Mesh(glassGeometry(shape), glassMaterial());
     this.glass.renderOrder = 3;
     this.body = new Mesh(cavityGeometry(shape), liquidBodyMaterial(shape.wall));
     this.body.renderOrder = 1;
     this.surface = new SurfaceMesh(shape, container.surface);
-    this.group.add(this.body, this.surface.mesh, this.glass);
+    const r0 = Math.max(0.002, shape.profile.radiusAt(SEDIMENT_H) * 0.97);
+    this.sediment = new Mesh(new CylinderGeometry(r0, r0, SEDIMENT_H, 24), new MeshLambertMaterial({ transparent: true, opacity: 0 }));
+    this.sediment.position.y = shape.wall + SEDIMENT_H / 2;
+    this.sediment.renderOrder = 0;
+    this.sediment.visible = false;
+    this.group.add(this.sediment, this.body, this.surface.mesh, this.glass);
     this.group.name = container.id;
     this.glass.userData.pickId = container.id;
     this.colours = container.mixing ? new LiquidColours(container.mixing) : null;
@@ -56,7 +73,10 @@ export class ContainerMesh {
     const has = c.volume > EMPTY;
     this.body.visible = has;
     this.surface.mesh.visible = has;
-    if (!has) return;
+    if (!has) {
+      this.sediment.visible = false;
+      return;
+    }
     if (c.mixing?.meanDisplayColour) {
       c.mixing.meanDisplayColour(_rgb); // the model's colourer (dye, or chemistry)
       this.colour.setRGB(_rgb[0], _rgb[1], _rgb[2]);
@@ -65,7 +85,9 @@ export class ContainerMesh {
       // the model carries dye optical densities; the eye sees their transmittance
       this.colour.setRGB(dyeToLinear(_rgb[0]), dyeToLinear(_rgb[1]), dyeToLinear(_rgb[2]));
     }
-    const opacity = liquidOpacity(this.colour);
+    let opacity = liquidOpacity(this.colour);
+    if (this.chemistry) opacity = turbidOpacity(opacity, this.chemistry.bulkColour(_rgb));
+    this.syncSediment();
     _up.set(c.up.x, c.up.y, c.up.z);
     const u = this.body.material.uniforms;
     (u.uColour.value as Color).copy(this.colour);
@@ -74,6 +96,25 @@ export class ContainerMesh {
     u.uOpacity.value = opacity;
     this.surface.setColour(this.colour, opacity);
     this.surface.sync(c.surface, _up, c.planeOffset);
+  }
+
+  /** The settled share of the precipitate as a darker layer on the floor of the glass. */
+  private syncSediment(): void {
+    const sed = this.chemistry?.sediment;
+    let settled = 0;
+    let all = 0;
+    if (sed) {
+      for (let i = 0; i < sed.settled_mol.length; i++) {
+        settled += sed.settled_mol[i];
+        all += sed.settled_mol[i] + sed.suspended_mol[i];
+      }
+    }
+    const show = settled > 1e-9 && all > 0;
+    this.sediment.visible = show;
+    if (!show) return;
+    const m = this.sediment.material;
+    m.opacity = Math.min(0.95, 0.25 + 0.7 * (settled / all));
+    m.color.copy(this.colour).multiplyScalar(0.72);
   }
 
   /** Re-read the colour lattices (callers spread this over frames: colours change slowly). */
@@ -94,6 +135,8 @@ export class ContainerMesh {
     this.body.geometry.dispose();
     this.body.material.dispose();
     this.surface.dispose();
+    this.sediment.geometry.dispose();
+    this.sediment.material.dispose();
     this.colours?.dispose();
   }
 }

@@ -21,7 +21,7 @@ import {
 } from 'three';
 import { ContainerMesh } from './ContainerMesh';
 import { InstancedParticles } from './InstancedParticles';
-import type { ContainerView, ParticlesView } from './modelTypes';
+import type { ChemistryView, ContainerView, ParticlesView } from './modelTypes';
 import { ParticleCloud } from './ParticleCloud';
 
 export interface LabViewOptions {
@@ -78,8 +78,8 @@ export class LabView {
     window.addEventListener('resize', () => this.resize());
   }
 
-  addContainer(c: ContainerView): ContainerMesh {
-    const m = new ContainerMesh(c);
+  addContainer(c: ContainerView, chemistry: ChemistryView | null = null): ContainerMesh {
+    const m = new ContainerMesh(c, chemistry);
     this.containers.set(c.id, m);
     m.refreshColours();
     this.lab.add(m.group);

@@ -34,6 +34,9 @@ export class ParticleCloud {
   private readonly pos: BufferAttribute;
   private readonly col: BufferAttribute;
   readonly capacity: number;
+  /** per primary solution, its optical density per RGB channel (3 floats), and the tracer index of primary 0 */
+  private primaryOD: Float32Array | null = null;
+  private primaryBase = 3;
 
   constructor(capacity: number, sizeMetres = 0.0035) {
     this.capacity = capacity;
@@ -57,6 +60,16 @@ export class ParticleCloud {
     this.points.renderOrder = 4;
   }
 
+  /**
+   * Colour particles by what they carry: dye density plus Σ_j f_j · od_j over the primary
+   * solutions (tracer base + j is the volume of primary j), from a table rebuilt when the
+   * primaries change — no per-particle solve.
+   */
+  setPrimaryDensities(od: Float32Array | null, base = 3): void {
+    this.primaryOD = od;
+    this.primaryBase = base;
+  }
+
   sync(p: ParticlesView, tracers: number, viewportH: number): void {
     const n = Math.min(p.count, this.capacity);
     const P = this.pos.array as Float32Array;
@@ -71,6 +84,17 @@ export class ParticleCloud {
       C[3 * i] = tracers > 0 ? p.tracer[o] * inv : 0;
       C[3 * i + 1] = tracers > 1 ? p.tracer[o + 1] * inv : 0;
       C[3 * i + 2] = tracers > 2 ? p.tracer[o + 2] * inv : 0;
+      const od = this.primaryOD;
+      if (od) {
+        const nP = Math.min(od.length / 3, tracers - this.primaryBase);
+        for (let j = 0; j < nP; j++) {
+          const f = p.tracer[o + this.primaryBase + j] * inv;
+          if (f === 0) continue;
+          C[3 * i] += f * od[3 * j];
+          C[3 * i + 1] += f * od[3 * j + 1];
+          C[3 * i + 2] += f * od[3 * j + 2];
+        }
+      }
     }
     if (n > 0) {
       this.pos.clearUpdateRanges();

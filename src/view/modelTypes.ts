@@ -45,3 +45,10 @@ export interface ParticlesView {
   /** tracer channels per particle */
   readonly tracers: number;
 }
+
+/** A container's chemistry as the view reads it (src/lab's ContainerChemistry satisfies it). */
+export interface ChemistryView {
+  /** displayed bulk colour (linear RGB) into out; returns the turbidity 0..1 */
+  bulkColour(out: number[]): number;
+  readonly sediment: { readonly suspended_mol: ArrayLike<number>; readonly settled_mol: ArrayLike<number> };
+}

@@ -9,6 +9,7 @@ import {
   Mesh,
   MeshBasicMaterial,
   MeshLambertMaterial,
+  type Object3D,
   PlaneGeometry,
   SRGBColorSpace,
   SphereGeometry,
@@ -127,18 +128,29 @@ export function label(text: string, sub: string, w = 256, h = 128): CanvasTextur
   ctx.lineWidth = 4;
   ctx.strokeRect(4, 4, w - 8, h - 8);
   ctx.fillStyle = '#111';
-  ctx.font = 'bold 34px sans-serif';
+  ctx.font = "bold 34px sans-serif, 'Noto Sans CJK JP'";
   ctx.textAlign = 'center';
   ctx.fillText(text, w / 2, h * 0.45, w - 20);
-  ctx.font = '24px sans-serif';
+  ctx.font = "24px sans-serif, 'Noto Sans CJK JP'";
   ctx.fillText(sub, w / 2, h * 0.8, w - 20);
   const t = new CanvasTexture(canvas);
   t.colorSpace = SRGBColorSpace;
   return t;
 }
 
+/** Redraws a bottle's label (a language switch): the tag mesh marked userData.label gets a new texture. */
+export function relabel(bottle: Object3D, text: string, sub: string): void {
+  bottle.traverse((o) => {
+    if (!o.userData.label) return;
+    const mat = (o as Mesh<PlaneGeometry, MeshBasicMaterial>).material;
+    mat.map?.dispose();
+    mat.map = label(text, sub);
+    mat.needsUpdate = true;
+  });
+}
+
 /** An amber dropper bottle with a rubber bulb; origin at the base centre. */
-export function dropperBottle(id: string, name: string, rgb: readonly number[]): Group {
+export function dropperBottle(id: string, name: string, sub: string, rgb: readonly number[]): Group {
   const g = new Group();
   const amber = new MeshLambertMaterial({ color: 0x6b3a12 });
   const body = new Mesh(new CylinderGeometry(0.017, 0.017, 0.055, 20), amber);
@@ -151,8 +163,9 @@ export function dropperBottle(id: string, name: string, rgb: readonly number[]):
   bulb.scale.y = 1.6;
   bulb.position.y = 0.088;
   const hex = `#${[0, 1, 2].map((i) => Math.round(Math.min(1, rgb[i]) ** (1 / 2.2) * 255).toString(16).padStart(2, '0')).join('')}`;
-  const tag = new Mesh(new PlaneGeometry(0.03, 0.018), new MeshBasicMaterial({ map: label(name, 'dropper') }));
+  const tag = new Mesh(new PlaneGeometry(0.03, 0.018), new MeshBasicMaterial({ map: label(name, sub) }));
   tag.position.set(0, 0.03, 0.0172);
+  tag.userData.label = true;
   const dot = new Mesh(new PlaneGeometry(0.006, 0.006), new MeshBasicMaterial({ color: hex }));
   dot.position.set(0.011, 0.041, 0.0173);
   for (const m of [body, neck, cap, bulb, tag, dot]) m.userData.pickId = id;
@@ -161,7 +174,7 @@ export function dropperBottle(id: string, name: string, rgb: readonly number[]):
 }
 
 /** A squeezable polyethylene wash bottle with a bent nozzle toward local +x. */
-export function washBottle(id: string): Group {
+export function washBottle(id: string, name: string, sub: string): Group {
   const g = new Group();
   const pe = new MeshLambertMaterial({ color: 0xe8f0f4, transparent: true, opacity: 0.85 });
   const body = new Mesh(new CylinderGeometry(0.03, 0.032, 0.14, 20), pe);
@@ -171,8 +184,9 @@ export function washBottle(id: string): Group {
   const tube = new Mesh(new CylinderGeometry(0.0025, 0.0025, 0.07, 8), new MeshLambertMaterial({ color: 0xdddddd }));
   tube.rotation.z = -Math.PI / 3;
   tube.position.set(0.03, 0.175, 0);
-  const tag = new Mesh(new PlaneGeometry(0.045, 0.03), new MeshBasicMaterial({ map: label('WATER', 'wash bottle') }));
+  const tag = new Mesh(new PlaneGeometry(0.045, 0.03), new MeshBasicMaterial({ map: label(name, sub) }));
   tag.position.set(0, 0.07, 0.0322);
+  tag.userData.label = true;
   for (const m of [body, cap, tube, tag]) m.userData.pickId = id;
   g.add(body, cap, tube, tag);
   return g;

@@ -63,6 +63,8 @@ export async function vrPour({ context, url, artifacts }) {
     d.position.set(0, 1.55, 0.05);
     d.quaternion.set(Math.sin(-0.35), 0, 0, Math.cos(-0.35));
   });
+  // the controllers connect within a few XR frames (slower on a loaded CPU renderer)
+  await page.waitForFunction(() => window.meniscus.xrHands().some((h) => h.handedness === 'right'), null, { timeout: 10_000 }).catch(() => undefined);
   const hands = await page.evaluate(() => window.meniscus.xrHands());
   assert(hands.some((h) => h.handedness === 'right'), `a right controller connected (${JSON.stringify(hands)})`);
   const g = await page.evaluate((h) => window.meniscus.worldPoint('beaker-250', h), GRAB_H);

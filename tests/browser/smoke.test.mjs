@@ -5,6 +5,7 @@ import { assert, openLab, report } from './harness.mjs';
 export async function loadsUnderCspAndShowsLiquidColours({ context, url, artifacts }) {
   const { page } = await openLab(context, url);
   const r = await report(page);
+  assert(r.containers['beaker-100'].pH < 5, `the 100 mL beaker is acidic (pH ${r.containers['beaker-100'].pH})`);
   assert(r.containers['beaker-250'] && Math.abs(r.containers['beaker-250'].volume_mL - 150) < 0.5, 'beaker-250 holds 150 mL');
   const csp = await page.evaluate(async () => (await fetch('./')).headers.get('content-security-policy'));
   assert(csp && !csp.includes('unsafe-eval') && !csp.includes('unsafe-inline'), `strict CSP served: ${csp}`);
@@ -19,11 +20,12 @@ export async function loadsUnderCspAndShowsLiquidColours({ context, url, artifac
     const p = await page.evaluate(([i, h]) => window.meniscus.clientPoint(i, h), [id, lv * 0.5 + 0.002]);
     return png.mean(p.x, p.y, 3);
   };
+  // colours from the chemistry: CuSO₄ blue, FeCl₃ yellow, acidic phenolphthalein colourless
   const blue = await probe('beaker-250');
-  const yellow = await probe('beaker-100');
-  const pink = await probe('flask');
-  console.log(`     pixels: 250 mL ${blue.map(Math.round)}, 100 mL ${yellow.map(Math.round)}, flask ${pink.map(Math.round)}`);
-  assert(blue[2] > blue[0] + 60 && blue[2] > blue[1] + 30, `the 250 mL beaker shows its blue liquid (${blue})`);
-  assert(yellow[0] > yellow[2] + 50 && yellow[1] > yellow[2] + 40, `the 100 mL beaker shows its yellow liquid (${yellow})`);
-  assert(pink[0] > pink[1] + 60 && pink[0] > pink[2] + 20, `the flask shows its pink liquid (${pink})`);
+  const clear = await probe('beaker-100');
+  const yellow = await probe('flask');
+  console.log(`     pixels: 250 mL CuSO4 ${blue.map(Math.round)}, 100 mL HCl+php ${clear.map(Math.round)}, flask FeCl3 ${yellow.map(Math.round)}`);
+  assert(blue[2] > blue[0] + 60 && blue[2] > blue[1] + 30, `the 250 mL beaker shows its blue copper sulfate (${blue})`);
+  assert(yellow[0] > yellow[2] + 50 && yellow[1] > yellow[2] + 40, `the flask shows its yellow iron(III) chloride (${yellow})`);
+  assert(Math.abs(clear[0] - clear[1]) < 30, `the acidic phenolphthalein is not pink (${clear})`);
 }

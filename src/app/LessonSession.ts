@@ -1,0 +1,196 @@
+// A lesson (or free exploration) running on the live lab (issue 6): a LabTracker fed the lab's
+// drops and, 4 times a second of lab time, its report — the same observations and checks as
+// the headless play-through — drives the LessonPlayer and the Notebook. On desktop the side
+// panel holds the lesson panel (or the lesson picker), the notebook with its live titration
+// curve, and the language switcher; in VR the LessonBoard behind the bench shows the step and
+// hints, and a controller ray on its buttons asks for a hint or hands in.
+// `replay` (a validated ?replay=N) plays the lesson's own script through the same pose path as
+// the hands (Grabbables.setPose before each fixed step) and its drips through Lab.dropAt.
+
+import { Vector3 } from 'three';
+import { type CompiledExperiment, compileExperiment } from '../experiment/index';
+import type { I18n, Language } from '../i18n/index';
+import { LabTracker, type Lesson, LessonPlayer, lessonExperiment, Notebook } from '../lesson/index';
+import { Quat } from '../liquid/math/quat';
+import { Vec3 } from '../liquid/math/vec3';
+import { type Mounted, mountLanguageSwitcher, mountLessonPanel, mountNotebookPanel } from '../ui/index';
+import { LessonBoard } from '../view/LessonBoard';
+import type { Lab } from './Lab';
+import { LAB_OFFSET } from './layout';
+import { shippedLessons } from './lessons';
+
+/** how often the checks run, s of lab time (as the headless play-through) */
+const SAMPLE_EVERY_S = 0.25;
+
+const _p = new Vec3();
+const _q = new Quat();
+const _v = new Vector3();
+
+export class LessonSession {
+  readonly notebook = new Notebook();
+  readonly tracker = new LabTracker({ notebook: this.notebook });
+  readonly player: LessonPlayer | null;
+  readonly board: LessonBoard | null = null;
+  readonly side: HTMLElement;
+  private readonly mounted: Mounted[] = [];
+  private lastSample = -Infinity;
+  private compiled: CompiledExperiment | null = null;
+  private nextEvent = 0;
+  /** the script has run to its end (replay) */
+  replayDone = false;
+
+  constructor(
+    private readonly lab: Lab,
+    readonly lesson: Lesson | null,
+    private readonly i18n: I18n,
+    parent: HTMLElement,
+    opts: { seed?: string; replay?: number; onLanguage?: (l: Language) => void } = {},
+  ) {
+    this.player = lesson ? new LessonPlayer(lesson, { notebook: this.notebook, seed: opts.seed, lang: i18n.language }) : null;
+    this.side = document.createElement('aside');
+    this.side.className = lesson ? 'side-panel' : 'side-panel collapsed';
+    parent.appendChild(this.side);
+    lab.hud.addButton('hud.button.panel', 'panel', () => this.side.classList.toggle('collapsed'));
+    const langBox = document.createElement('div');
+    langBox.className = 'side-lang';
+    this.side.appendChild(langBox);
+    this.mounted.push(mountLanguageSwitcher(langBox, { i18n, onChange: (l) => opts.onLanguage?.(l) }));
+    if (this.player) this.mounted.push(mountLessonPanel(this.side, { player: this.player, i18n, onReset: () => this.restart() }));
+    else this.mountPicker();
+    this.mounted.push(mountNotebookPanel(this.side, { notebook: this.notebook, i18n, nameOf: (id) => lab.nameOf(id), fileName: `meniscus-${lesson?.id ?? 'explore'}` }));
+    lab.onDrop = (t, id, v) => this.tracker.drop(t, id, v);
+    i18n.onChange((l) => {
+      this.player?.setLanguage(l);
+      this.drawBoard();
+    });
+    if (this.player) {
+      const board = new LessonBoard();
+      board.mesh.position.set(LAB_OFFSET.x - 0.05, LAB_OFFSET.y + 0.42, LAB_OFFSET.z - 0.36);
+      board.mesh.rotation.x = -0.12;
+      lab.view.scene.add(board.mesh);
+      this.board = board;
+      this.player.subscribe(() => this.drawBoard());
+      lab.xr.pointer = (o, d) => this.point(board.hit(o, d));
+      this.drawBoard();
+    }
+    if (lesson && this.player && opts.replay) this.startReplay(lesson, this.player);
+  }
+
+  /** The free bench's lesson picker: a link per shipped lesson (?lesson=<id>, same page). */
+  private mountPicker(): void {
+    const box = document.createElement('nav');
+    box.className = 'lesson-picker';
+    const render = () => {
+      const h = document.createElement('h2');
+      h.textContent = this.i18n.t('picker.title');
+      const list = document.createElement('ul');
+      for (const l of shippedLessons()) {
+        const li = document.createElement('li');
+        const a = document.createElement('a');
+        a.href = `?lesson=${encodeURIComponent(l.id)}&lang=${this.i18n.language}`;
+        a.textContent = l.data.title[this.i18n.language];
+        a.dataset.lesson = l.id;
+        li.appendChild(a);
+        list.appendChild(li);
+      }
+      const p = document.createElement('p');
+      p.className = 'lesson-explore';
+      p.textContent = this.i18n.t('picker.explore');
+      box.replaceChildren(h, p, list);
+    };
+    render();
+    this.i18n.onChange(render);
+    this.side.appendChild(box);
+  }
+
+  private point(id: string | null): boolean {
+    if (!id || !this.player) return false;
+    if (id === 'hint') this.player.showHint();
+    else if (id === 'finish' && !this.player.state.finished) this.player.finish();
+    return true;
+  }
+
+  private drawBoard(): void {
+    const p = this.player;
+    if (!p || !this.board) return;
+    const st = p.state;
+    const t = this.i18n.t;
+    const step = p.currentStep;
+    const tx = (x: { ja: string; en: string }) => x[this.i18n.language];
+    const shown = step ? (step.hints ?? []).slice(0, st.hints[step.id] ?? 0).map(tx) : [];
+    const more = !!step && (step.hints?.length ?? 0) > shown.length;
+    const status = st.finished ? t(st.status === 'passed' ? 'lesson.passed' : 'lesson.failed') : t('lesson.inProgress');
+    this.board.draw({
+      title: tx(p.lesson.data.title),
+      step: step ? t('lesson.step', { n: st.stepIndex + 1, total: st.steps.length }) : t('lesson.allStepsDone'),
+      instructions: step ? tx(step.instructions) : p.lesson.questions.length ? t('vr.answerOnDesktop') : '',
+      hints: shown,
+      progress: st.progress,
+      status,
+      buttons: [
+        { id: 'hint', label: more ? t('lesson.hint') : t('lesson.noMoreHints'), enabled: more },
+        { id: 'finish', label: t('lesson.finish'), enabled: !st.finished },
+      ],
+    });
+  }
+
+  private restart(): void {
+    if (!window.confirm(this.i18n.t('lesson.resetConfirm'))) return;
+    location.reload();
+  }
+
+  private startReplay(lesson: Lesson, player: LessonPlayer): void {
+    this.compiled = compileExperiment(lessonExperiment(lesson, player.unknowns, true));
+    const lab = this.lab;
+    const w = lab.world;
+    lab.beforeStep = () => {
+      const c = this.compiled!;
+      const t = w.time + w.dt;
+      for (const [id, track] of c.tracks) {
+        if (!lab.grabbables.get(id)) continue;
+        track.sample(t, _p, _q);
+        lab.grabbables.setPose(id, _p, _q);
+      }
+      const ev = c.events;
+      while (this.nextEvent < ev.length && ev[this.nextEvent].t <= t) {
+        const e = ev[this.nextEvent++];
+        if (e.kind === 'drop') lab.dropAt(e.dropper, e.position, e.volume);
+        else if (e.kind === 'faucet') w.setFaucet('faucet', e.on, e.flow);
+      }
+      if (t >= c.untilS && !this.replayDone) this.replayDone = true;
+    };
+  }
+
+  /** After the frame's world steps: sample the lab for the tracker and the player. */
+  update(): void {
+    const t = this.lab.world.time;
+    if (t - this.lastSample < SAMPLE_EVERY_S) return;
+    this.lastSample = t;
+    const r = this.lab.report();
+    this.tracker.sample(r);
+    this.player?.observe(this.tracker.observe(r));
+    if (this.replayDone && this.compiled) {
+      this.compiled = null;
+      this.lab.beforeStep = null;
+      this.answerScript();
+    }
+  }
+
+  /** A replay ends by giving the script's answers, as the headless play-through does. */
+  private answerScript(): void {
+    const p = this.player;
+    if (!p || !this.lesson) return;
+    for (const a of this.lesson.data.script.answers ?? []) p.answer(a.question, typeof a.value === 'object' ? p.unknowns[a.value.unknown] : a.value);
+  }
+
+  /** For the test hook: what the VR board shows, and a button's scene point. */
+  boardState(): { content: unknown; hint: { x: number; y: number; z: number } | null; finish: { x: number; y: number; z: number } | null } | null {
+    const b = this.board;
+    if (!b) return null;
+    const pt = (id: string) => {
+      const v = b.buttonPoint(id, _v);
+      return v ? { x: v.x, y: v.y, z: v.z } : null;
+    };
+    return { content: JSON.parse(JSON.stringify(b.content)), hint: pt('hint'), finish: pt('finish') };
+  }
+}

@@ -1,0 +1,73 @@
+// Builds the running app from the URL: the learner's language (?lang=ja|en, else the saved
+// choice, else the browser's), the bench (a shipped lesson's, ?lesson=<id>, or the free bench
+// with a lesson picker), the Lab, and the LessonSession with its panels. `?replay=N` (1–8,
+// lessons only) plays the lesson's script at N× lab speed — the browser tests' play-through.
+
+import { createI18n, type I18n, type Language, pickLanguage } from '../i18n/index';
+import { Lab } from './Lab';
+import { freeBench } from './labWorld';
+import { findLesson, lessonBench } from './lessons';
+import { LessonSession } from './LessonSession';
+import { LessonPlayer } from '../lesson/index';
+
+const LANG_KEY = 'meniscus.lang';
+
+export interface LessonParams {
+  lesson: string | null;
+  lang: string | null;
+  replay: number;
+}
+
+/** ?lesson, ?lang and ?replay, checked against fixed vocabularies (the lesson id against the shipped list, later). */
+export function parseLessonParams(search: string): LessonParams {
+  const q = new URLSearchParams(search.slice(0, 4096));
+  const lesson = q.get('lesson');
+  const replay = Number.parseInt(q.get('replay') ?? '0', 10);
+  return {
+    lesson: lesson && /^[A-Za-z0-9_.-]{1,64}$/.test(lesson) ? lesson : null,
+    lang: q.get('lang'),
+    replay: Number.isFinite(replay) ? Math.max(0, Math.min(8, replay)) : 0,
+  };
+}
+
+function savedLanguage(): string | null {
+  try {
+    return localStorage.getItem(LANG_KEY);
+  } catch {
+    return null;
+  }
+}
+
+function saveLanguage(l: Language): void {
+  try {
+    localStorage.setItem(LANG_KEY, l);
+  } catch {
+    // storage unavailable (private mode): the choice lasts for this page only
+  }
+}
+
+/** The i18n for this page (also for the start-failure message). */
+export function pageI18n(search: string): I18n {
+  const p = parseLessonParams(search);
+  const i18n = createI18n(pickLanguage(p.lang, savedLanguage(), navigator.language));
+  document.documentElement.lang = i18n.language;
+  i18n.onChange((l) => {
+    document.documentElement.lang = l;
+  });
+  return i18n;
+}
+
+export function createLabApp(root: HTMLElement, opts: { particles?: 'points' | 'instanced'; search: string }): { lab: Lab; session: LessonSession; i18n: I18n } {
+  const p = parseLessonParams(opts.search);
+  const i18n = pageI18n(opts.search);
+  const lesson = findLesson(p.lesson);
+  if (p.lesson && !lesson) console.warn('ignored URL parameter ?lesson: not a shipped lesson');
+  // the learner's unknowns come from the player's seed, so the bench is built from the same draw
+  const unknowns = lesson ? new LessonPlayer(lesson).unknowns : {};
+  const layout = lesson ? lessonBench(lesson, unknowns) : freeBench();
+  const lab = new Lab(root, layout, i18n, { particles: opts.particles });
+  const session = new LessonSession(lab, lesson, i18n, root, { replay: lesson ? p.replay : 0, onLanguage: saveLanguage });
+  if (lesson && p.replay) lab.timeScale = p.replay;
+  lab.afterSteps = () => session.update();
+  return { lab, session, i18n };
+}

@@ -1,0 +1,132 @@
+// The lesson player in VR (issue 6): a board standing behind the bench, drawn into a
+// CanvasTexture — the lesson title, the current step, the hints shown, progress and a row of
+// buttons — that a controller ray can point at. hit() maps a ray to a button id through the
+// plane's uv. The app decides what the buttons do; this file only draws and hit-tests.
+
+import { CanvasTexture, DoubleSide, Mesh, MeshBasicMaterial, PlaneGeometry, Raycaster, SRGBColorSpace, type Vector3 } from 'three';
+
+export interface BoardContent {
+  title: string;
+  step: string;
+  instructions: string;
+  hints: readonly string[];
+  /** 0..1 */
+  progress: number;
+  status: string;
+  buttons: readonly { id: string; label: string; enabled: boolean }[];
+}
+
+const W = 1024;
+const H = 640;
+const FONT = "sans-serif, 'Noto Sans CJK JP'";
+const BUTTON_Y = H - 110;
+const BUTTON_H = 80;
+
+export class LessonBoard {
+  readonly mesh: Mesh<PlaneGeometry, MeshBasicMaterial>;
+  private readonly canvas = document.createElement('canvas');
+  private readonly texture: CanvasTexture;
+  private readonly raycaster = new Raycaster();
+  private boxes: { id: string; x0: number; x1: number; enabled: boolean }[] = [];
+  /** the last content drawn (the test hook reads it) */
+  content: BoardContent | null = null;
+
+  constructor(width_m = 0.56) {
+    this.canvas.width = W;
+    this.canvas.height = H;
+    this.texture = new CanvasTexture(this.canvas);
+    this.texture.colorSpace = SRGBColorSpace;
+    this.mesh = new Mesh(new PlaneGeometry(width_m, (width_m * H) / W), new MeshBasicMaterial({ map: this.texture, side: DoubleSide }));
+    this.mesh.name = 'lesson-board';
+  }
+
+  draw(c: BoardContent): void {
+    this.content = c;
+    const ctx = this.canvas.getContext('2d')!;
+    ctx.fillStyle = '#fbfaf5';
+    ctx.fillRect(0, 0, W, H);
+    ctx.strokeStyle = '#2d4a5a';
+    ctx.lineWidth = 8;
+    ctx.strokeRect(4, 4, W - 8, H - 8);
+    ctx.fillStyle = '#14232c';
+    ctx.textBaseline = 'top';
+    ctx.font = `bold 40px ${FONT}`;
+    let y = wrap(ctx, c.title, 36, 30, W - 72, 46, 2);
+    ctx.fillStyle = '#2d4a5a';
+    ctx.fillRect(36, y + 8, W - 72, 14);
+    ctx.fillStyle = '#3aa05a';
+    ctx.fillRect(36, y + 8, (W - 72) * Math.max(0, Math.min(1, c.progress)), 14);
+    y += 40;
+    ctx.fillStyle = '#14232c';
+    ctx.font = `bold 34px ${FONT}`;
+    ctx.fillText(c.step, 36, y);
+    ctx.font = `30px ${FONT}`;
+    ctx.fillText(c.status, W - 36 - ctx.measureText(c.status).width, y);
+    y += 48;
+    ctx.font = `32px ${FONT}`;
+    y = wrap(ctx, c.instructions, 36, y, W - 72, 40, 4);
+    ctx.fillStyle = '#6a4a00';
+    ctx.font = `28px ${FONT}`;
+    for (const h of c.hints) y = wrap(ctx, `• ${h}`, 48, y + 6, W - 96, 34, 3);
+    this.boxes = [];
+    const n = c.buttons.length;
+    const bw = n ? Math.min(300, (W - 72 - 24 * (n - 1)) / n) : 0;
+    c.buttons.forEach((b, i) => {
+      const x0 = 36 + i * (bw + 24);
+      ctx.fillStyle = b.enabled ? '#2d6a8a' : '#9aa7ae';
+      ctx.fillRect(x0, BUTTON_Y, bw, BUTTON_H);
+      ctx.fillStyle = '#ffffff';
+      ctx.font = `bold 32px ${FONT}`;
+      const tw = ctx.measureText(b.label).width;
+      ctx.fillText(b.label, x0 + (bw - tw) / 2, BUTTON_Y + 22, bw - 16);
+      this.boxes.push({ id: b.id, x0, x1: x0 + bw, enabled: b.enabled });
+    });
+    this.texture.needsUpdate = true;
+  }
+
+  /** The enabled button under a ray (scene coordinates), or null. */
+  hit(origin: Vector3, dir: Vector3): string | null {
+    if (!this.mesh.visible) return null;
+    this.raycaster.set(origin, dir);
+    const h = this.raycaster.intersectObject(this.mesh, false)[0];
+    if (!h?.uv) return null;
+    const x = h.uv.x * W;
+    const y = (1 - h.uv.y) * H;
+    if (y < BUTTON_Y || y > BUTTON_Y + BUTTON_H) return null;
+    return this.boxes.find((b) => b.enabled && x >= b.x0 && x <= b.x1)?.id ?? null;
+  }
+
+  /** The scene point (m) of a button's centre, for tests that aim a controller at it. */
+  buttonPoint(id: string, out: Vector3): Vector3 | null {
+    const b = this.boxes.find((x) => x.id === id);
+    if (!b) return null;
+    const g = this.mesh.geometry.parameters;
+    this.mesh.updateWorldMatrix(true, false);
+    return out.set(((b.x0 + b.x1) / 2 / W - 0.5) * g.width, (0.5 - (BUTTON_Y + BUTTON_H / 2) / H) * g.height, 0).applyMatrix4(this.mesh.matrixWorld);
+  }
+
+  dispose(): void {
+    this.texture.dispose();
+    this.mesh.geometry.dispose();
+    this.mesh.material.dispose();
+  }
+}
+
+/** Draws text wrapped to maxW (by characters, so Japanese wraps too); returns the next y. */
+function wrap(ctx: CanvasRenderingContext2D, text: string, x: number, y: number, maxW: number, lineH: number, maxLines: number): number {
+  let line = '';
+  let lines = 0;
+  for (const ch of text) {
+    if (ctx.measureText(line + ch).width > maxW && line) {
+      if (++lines >= maxLines) {
+        ctx.fillText(`${line}…`, x, y);
+        return y + lineH;
+      }
+      ctx.fillText(line, x, y);
+      y += lineH;
+      line = ch.trimStart();
+    } else line += ch;
+  }
+  if (line) ctx.fillText(line, x, y);
+  return y + lineH;
+}

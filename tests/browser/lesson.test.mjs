@@ -1,0 +1,165 @@
+// Lessons in the browser (issue 6): every shipped lesson loaded with ?lesson=<id> and its own
+// script replayed (?replay=N: the script's poses through Grabbables.setPose before each fixed
+// step, its drips through the dropper path) until the LessonPlayer — fed by the LabTracker from
+// the live lab, the same checks as headless — reports it completed. Along the way: the side
+// panel shows the step, the notebook logs drops and pH readings and plots the titration curve,
+// the precipitate shows turbid on screen, and both languages render with no missing keys.
+import { join } from 'node:path';
+import { readPng } from './png.mjs';
+import { assert, openLab, report } from './harness.mjs';
+
+const LESSONS = ['colour-mixing', 'acid-base-titration', 'btb-household', 'precipitation', 'copper-ammonia', 'iron-thiocyanate'];
+
+const lessonState = (page) => page.evaluate(() => window.meniscus.lesson());
+
+async function waitLesson(page, pred, ms) {
+  const t0 = Date.now();
+  let s = await lessonState(page);
+  while (!pred(s) && Date.now() - t0 < ms) {
+    await page.waitForTimeout(400);
+    s = await lessonState(page);
+  }
+  return s;
+}
+
+/** Visible text that looks like an untranslated locale key ("lesson.step", "hud.button.reset"). */
+async function keyLikeText(page) {
+  return page.evaluate(() => {
+    const out = [];
+    const walk = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
+    for (let n = walk.nextNode(); n; n = walk.nextNode()) {
+      const s = n.textContent.trim();
+      if (/^[a-z]+(\.[A-Za-z0-9]+)+$/.test(s)) out.push(s);
+    }
+    const b = window.meniscus.board();
+    for (const v of b ? Object.values(b.content) : []) if (typeof v === 'string' && /^[a-z]+(\.[A-Za-z0-9]+)+$/.test(v)) out.push(v);
+    return out;
+  });
+}
+
+export async function everyLessonRunsInTheBrowser({ context, url, artifacts }) {
+  for (const id of LESSONS) {
+    const t0 = Date.now();
+    const { page } = await openLab(context, url, `?lesson=${id}&replay=8&lang=en`);
+    const first = await lessonState(page);
+    assert(first && first.lessonId === id && !first.completed, `${id}: the lesson loaded and is in progress`);
+    assert((await page.textContent('.lesson-panel')).length > 20, `${id}: the side panel shows the lesson`);
+    const s = await waitLesson(page, (x) => x.completed, 120_000);
+    await page.screenshot({ path: join(artifacts, `lesson-${id}.png`) });
+    const nb = await page.evaluate(() => window.meniscus.notebook());
+    console.log(`     ${id}: ${s.steps.filter((x) => x.done).length}/${s.steps.length} steps, score ${s.score.raw}/${s.score.max}, ${s.status}, ${nb.length} notebook entries (${((Date.now() - t0) / 1000).toFixed(1)} s)`);
+    assert(s.completed, `${id}: completed in the browser (steps ${JSON.stringify(s.steps)})`);
+    assert(s.status === 'passed', `${id}: passed with the script's answers (${s.status})`);
+    await page.close();
+  }
+}
+
+export async function titrationNotebookAndCurve({ context, url, artifacts }) {
+  const { page } = await openLab(context, url, '?lesson=acid-base-titration&replay=8&lang=en');
+  const s = await waitLesson(page, (x) => x.steps.every((st) => st.done), 120_000);
+  assert(s.steps.every((st) => st.done), 'titration steps done');
+  const nb = await page.evaluate(() => window.meniscus.notebook());
+  const drops = nb.filter((e) => e.kind === 'drop').length;
+  const pH = nb.filter((e) => e.kind === 'pH' && e.container === 'flask');
+  console.log(`     notebook: ${drops} drops, ${pH.length} pH readings of the flask (pH ${pH[0]?.pH} → ${pH.at(-1)?.pH})`);
+  assert(drops >= 20 && pH.length >= 10, 'the notebook logged drops and pH readings');
+  assert(pH[0].pH > 11 && pH.at(-1).pH < 8.2, 'the pH readings go from basic to past the end point');
+  const file = join(artifacts, 'lesson-titration-panel.png');
+  await page.screenshot({ path: file });
+  // the live titration curve: the canvas holds a drawn line (not blank)
+  const box = await page.locator('.notebook-curve').boundingBox();
+  const png = readPng(file);
+  let dark = 0;
+  for (let y = Math.round(box.y) + 4; y < box.y + box.height - 4; y += 2) for (let x = Math.round(box.x) + 4; x < box.x + box.width - 4; x += 2) if (png.mean(x, y, 0)[0] < 140) dark++;
+  console.log(`     curve: ${dark} dark samples in the plot`);
+  assert(dark > 40, 'the titration curve is drawn');
+  const csv = await page.evaluate(() => document.querySelector('.notebook-export-csv')?.textContent);
+  assert(csv && csv.length > 0, 'CSV export offered');
+}
+
+export async function precipitateShowsTurbid({ context, url, artifacts }) {
+  const { page } = await openLab(context, url, '?lesson=precipitation&replay=2&lang=en');
+  const probe = async (file) => {
+    const r = (await report(page)).containers.salt;
+    const p = await page.evaluate(([h]) => window.meniscus.clientPoint('salt', h), [(r.level_mm / 1000) * 0.5]);
+    await page.screenshot({ path: file });
+    return { px: readPng(file).mean(p.x, p.y, 2), r };
+  };
+  const a = await probe(join(artifacts, 'precipitate-before.png'));
+  await waitLesson(page, (x) => x.steps[0]?.done, 60_000);
+  await page.waitForTimeout(600);
+  const b = await probe(join(artifacts, 'precipitate-after.png'));
+  const lum = (c) => (c[0] + c[1] + c[2]) / 3;
+  console.log(`     salt: turbidity ${a.r.turbidity.toFixed(2)} → ${b.r.turbidity.toFixed(2)}, AgCl ${JSON.stringify(b.r.solids_mg)}; pixels ${a.px.map(Math.round)} → ${b.px.map(Math.round)}`);
+  assert(b.r.turbidity > 0.3, 'the report shows turbidity');
+  assert(lum(b.px) > lum(a.px) + 25, `the liquid turns cloudy white on screen (${a.px} → ${b.px})`);
+}
+
+export async function bothLanguagesRender({ context, url, artifacts }) {
+  const { page } = await openLab(context, url, '?lesson=acid-base-titration&lang=ja');
+  assert((await page.evaluate(() => window.meniscus.language())) === 'ja', 'Japanese from ?lang=ja');
+  const ja = await page.textContent('body');
+  await page.screenshot({ path: join(artifacts, 'lang-ja.png') });
+  assert(/ステップ/.test(ja) && /実験台をリセット/.test(ja), 'the panel and HUD are in Japanese');
+  const board = await page.evaluate(() => window.meniscus.board());
+  assert(/ステップ/.test(board.content.step), `the VR board is in Japanese (${board.content.step})`);
+  assert((await keyLikeText(page)).length === 0, `no missing keys in Japanese: ${await keyLikeText(page)}`);
+  await page.selectOption('.language-select', 'en');
+  await page.waitForTimeout(300);
+  const en = await page.textContent('body');
+  await page.screenshot({ path: join(artifacts, 'lang-en.png') });
+  assert(/Step 1 of/.test(en) && /Reset bench/.test(en) && !/ステップ/.test(en), 'switched to English at runtime');
+  const board2 = await page.evaluate(() => window.meniscus.board());
+  assert(/Step/.test(board2.content.step), 'the VR board follows the switch');
+  assert((await keyLikeText(page)).length === 0, `no missing keys in English: ${await keyLikeText(page)}`);
+  // free bench: the lesson picker links only shipped lessons
+  const free = (await openLab(context, url, '?lang=en&lesson=../../etc')).page;
+  assert((await free.evaluate(() => window.meniscus.lesson())) === null, 'an unknown ?lesson is ignored');
+  await free.click('#panel');
+  const links = await free.$$eval('.lesson-picker a', (as) => as.map((a) => a.dataset.lesson));
+  assert(links.length === 6, `the picker lists the six lessons (${links})`);
+}
+
+export async function vrBoardPointAndHint({ context, url, artifacts }) {
+  const { page } = await openLab(context, url, '?lesson=acid-base-titration&xr=emulate&lang=en');
+  await page.click('#enter-vr');
+  await page.waitForFunction(() => window.meniscus.xrPresenting(), null, { timeout: 15_000 });
+  await page.evaluate(() => {
+    const d = window.meniscus.xrDevice;
+    d.position.set(0, 1.55, 0.05);
+    d.quaternion.set(Math.sin(-0.1), 0, 0, Math.cos(-0.1));
+  });
+  await page.waitForFunction(() => window.meniscus.xrHands().some((h) => h.handedness === 'right'), null, { timeout: 10_000 });
+  const board = await page.evaluate(() => window.meniscus.board());
+  assert(board?.hint, 'the VR board is in the scene with a hint button');
+  // the right controller in front of the board, its ray (−z) turned onto the hint button
+  const o = { x: board.hint.x + 0.05, y: board.hint.y + 0.1, z: board.hint.z + 0.45 };
+  const d = { x: board.hint.x - o.x, y: board.hint.y - o.y, z: board.hint.z - o.z };
+  const n = Math.hypot(d.x, d.y, d.z);
+  const u = [d.x / n, d.y / n, d.z / n];
+  // the rotation taking (0, 0, −1) onto u: axis (0,0,−1) × u, angle acos(−u_z)
+  const ax = [u[1], -u[0], 0];
+  const an = Math.hypot(...ax) || 1;
+  const half = Math.acos(Math.max(-1, Math.min(1, -u[2]))) / 2;
+  const q = [(ax[0] / an) * Math.sin(half), (ax[1] / an) * Math.sin(half), 0, Math.cos(half)];
+  await page.evaluate(
+    ([p, r]) => {
+      const c = window.meniscus.xrDevice.controllers.right;
+      c.position.set(p.x, p.y, p.z);
+      c.quaternion.set(r[0], r[1], r[2], r[3]);
+    },
+    [o, q],
+  );
+  await page.waitForTimeout(400);
+  const before = await lessonState(page);
+  await page.evaluate(() => window.meniscus.xrDevice.controllers.right.updateButtonValue('trigger', 1));
+  await page.waitForTimeout(300);
+  await page.evaluate(() => window.meniscus.xrDevice.controllers.right.updateButtonValue('trigger', 0));
+  await page.waitForTimeout(400);
+  const after = await lessonState(page);
+  const b2 = await page.evaluate(() => window.meniscus.board());
+  await page.screenshot({ path: join(artifacts, 'vr-board.png') });
+  console.log(`     hints ${JSON.stringify(before.hints)} → ${JSON.stringify(after.hints)}; board hints ${JSON.stringify(b2.content.hints)}`);
+  assert((after.hints.indicator ?? 0) === (before.hints.indicator ?? 0) + 1, 'pointing at Hint and pulling the trigger showed a hint');
+  assert(b2.content.hints.length === 1, 'the board shows the hint');
+}
