@@ -7,12 +7,11 @@
 // the same bits every time. Units: SI inside.
 
 import { compileExperiment, type CompiledExperiment, type Experiment, type TimedEvent } from '../experiment/index';
-import { linearToHex } from '../liquid/math/srgb';
 import { Quat } from '../liquid/math/quat';
 import { Vec3 } from '../liquid/math/vec3';
-import { worldReport, type WorldReport } from '../liquid/report';
+import type { WorldReport } from '../liquid/report';
 import type { LiquidWorld } from '../liquid/world';
-import { buildLabBench, WATER_PRIMARY } from './lab-builder';
+import { buildLabBench, labReport, WATER_PRIMARY } from './lab-builder';
 import type { LabChemistry } from './lab-chemistry';
 import type { PrimaryTable } from './primaries';
 
@@ -107,15 +106,6 @@ export class ExperimentRun {
 
   /** The world's report plus, per container, issue 5's chemistry: pH, species_mol_L, solids_mg, ionic_strength, color, turbidity. */
   report(): WorldReport {
-    this.chemistry.sync();
-    const r = worldReport(this.world);
-    for (const cc of this.chemistry.containers) {
-      const rep = r.containers[cc.container.id];
-      const chem = cc.report();
-      const rgb = chem.color_linear as number[];
-      Object.assign(rep, chem, { color: linearToHex(rgb[0], rgb[1], rgb[2]) });
-      delete (rep as Record<string, unknown>).color_linear;
-    }
-    return r;
+    return labReport(this.world, this.chemistry);
   }
 }
