@@ -19,10 +19,8 @@
  *   speciationColour(spec, pathLength_m, suspended_mol?): ColourResult   // {hex, linear, turbidity}
  *   class MixtureColourLUT(sources: Solution[], { pathLength_m, nodes? }) { lookup(f, out, offset) }
  *   class Sediment(settlingTime_s?) { update(solids_mol, dt_s); stir(); suspended_mol; settled_mol }
- * One container, ready to own and step
- *   class ContainerChemistry(initial?: Solution, settlingTime_s?) { solution; speciation; sediment;
- *     add(parcel, fraction?); take(fraction): Solution; step(dt_s); stir(); solve(): Speciation;
- *     colour(path_m): ColourResult; colourInto(path_m, out): number; report(path_m): ChemReport; reset(s?) }
+ (A container's chemistry in the running lab — Speciator + Sediment + colour per cell — is
+ src/lab/container-chemistry.ts, which builds on these pieces.)
  * Data
  *   COMPONENT_IDS, SPECIES_IDS, SOLID_IDS, COMPONENTS, SPECIES, SOLIDS, SPECTRA, SYSTEM
  */
@@ -40,7 +38,6 @@ export { Speciation, type SolveStatus, SI_FLOOR } from './Speciation';
 export { solutionColour, speciationColour, speciationColourInto, type ColourResult, type SolutionColourOptions } from './colour';
 export { MixtureColourLUT, MAX_SOURCES, lutNodes, type MixtureLutOptions } from './MixtureColourLUT';
 export { Sediment, SETTLING_TIME_S } from './Sediment';
-export { ContainerChemistry, type ChemReport } from './ContainerChemistry';
 export { linearToHex, hexToLinear, encodeSrgb, decodeSrgb, transmittanceToXYZ, xyzToLinearSrgb } from './colorimetry';
 export { sampleBands, epsilonAt, transmittance } from './absorbance';
 export { N_LAMBDA, LAMBDA_START_NM, LAMBDA_STEP_NM, lambdaAt } from './cmf';
