@@ -12,6 +12,8 @@
 export const CFL_SQ_TARGET = 0.3;
 /** e-folding time of the damping of the surface velocity, s (amplitudes decay about twice as slowly): a beaker set down settles in a few seconds */
 export const WAVE_DAMPING_TIME = 0.35;
+/** steps between checks of whether the surface has come to rest */
+const ENERGY_CHECK_STEPS = 8;
 /** the largest equilibrium slope an acceleration may impose (|a_h|/g is clamped to this) */
 const MAX_EQ_SLOPE = 0.8;
 
@@ -46,6 +48,7 @@ export class Heightfield {
   lastSubsteps = 0;
   sleeping = false;
   private quietTime = 0;
+  private sinceEnergy = 0;
 
   constructor(n: number, halfWidth: number) {
     this.nx = n;
@@ -157,11 +160,15 @@ export class Heightfield {
       const c2 = ((v * h) / d) ** 2;
       const damp = Math.exp(-h / WAVE_DAMPING_TIME);
       for (let s = 0; s < subs; s++) this.substep(c2, damp);
-      const e = this.energy();
-      if (e < 1e-14 && Math.abs(this.eqX) + Math.abs(this.eqZ) < 1e-9) {
-        this.quietTime += dt;
-        if (this.quietTime > 0.5) this.sleeping = true;
-      } else this.quietTime = 0;
+      // Falling asleep is checked every few steps (the energy is a full pass over the grid).
+      if (++this.sinceEnergy >= ENERGY_CHECK_STEPS) {
+        this.sinceEnergy = 0;
+        const e = this.energy();
+        if (e < 1e-14 && Math.abs(this.eqX) + Math.abs(this.eqZ) < 1e-9) {
+          this.quietTime += dt * ENERGY_CHECK_STEPS;
+          if (this.quietTime > 0.5) this.sleeping = true;
+        } else this.quietTime = 0;
+      }
     }
     this.compose();
   }
