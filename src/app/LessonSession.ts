@@ -68,6 +68,14 @@ export class LessonSession {
       board.mesh.position.set(LAB_OFFSET.x - 0.05, LAB_OFFSET.y + 0.42, LAB_OFFSET.z - 0.36);
       board.mesh.rotation.x = -0.12;
       lab.view.scene.add(board.mesh);
+      // in VR only: on desktop the side panel shows the same
+      board.mesh.visible = false;
+      lab.view.renderer.xr.addEventListener('sessionstart', () => {
+        board.mesh.visible = true;
+      });
+      lab.view.renderer.xr.addEventListener('sessionend', () => {
+        board.mesh.visible = false;
+      });
       this.board = board;
       this.player.subscribe(() => this.drawBoard());
       lab.xr.pointer = (o, d) => this.point(board.hit(o, d));

@@ -78,17 +78,22 @@ export async function titrationNotebookAndCurve({ context, url, artifacts }) {
 }
 
 export async function precipitateShowsTurbid({ context, url, artifacts }) {
-  const { page } = await openLab(context, url, '?lesson=precipitation&replay=2&lang=en');
-  const probe = async (file) => {
+  const probe = async (page, file) => {
     const r = (await report(page)).containers.salt;
+    await page.waitForTimeout(300);
     const p = await page.evaluate(([h]) => window.meniscus.clientPoint('salt', h), [(r.level_mm / 1000) * 0.5]);
     await page.screenshot({ path: file });
     return { px: readPng(file).mean(p.x, p.y, 2), r };
   };
-  const a = await probe(join(artifacts, 'precipitate-before.png'));
+  // the clear salt solution (no replay: nothing has happened yet), then after the silver nitrate
+  const clear = (await openLab(context, url, '?lesson=precipitation&lang=en')).page;
+  await clear.waitForTimeout(500);
+  const a = await probe(clear, join(artifacts, 'precipitate-before.png'));
+  await clear.close();
+  const { page } = await openLab(context, url, '?lesson=precipitation&replay=2&lang=en');
   await waitLesson(page, (x) => x.steps[0]?.done, 60_000);
   await page.waitForTimeout(600);
-  const b = await probe(join(artifacts, 'precipitate-after.png'));
+  const b = await probe(page, join(artifacts, 'precipitate-after.png'));
   const lum = (c) => (c[0] + c[1] + c[2]) / 3;
   console.log(`     salt: turbidity ${a.r.turbidity.toFixed(2)} → ${b.r.turbidity.toFixed(2)}, AgCl ${JSON.stringify(b.r.solids_mg)}; pixels ${a.px.map(Math.round)} → ${b.px.map(Math.round)}`);
   assert(b.r.turbidity > 0.3, 'the report shows turbidity');
