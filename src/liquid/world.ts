@@ -9,6 +9,7 @@ import { lipHeight } from './geometry/shape';
 import type { Quat } from './math/quat';
 import { Rng } from './math/rng';
 import { Vec3 } from './math/vec3';
+import { collideWithGlass, type GlassHit } from './particles/glass-collision';
 import { ParticlePool } from './particles/pool';
 import { GRAVITY, weirExitSpeed, weirFlow } from './pouring/weir';
 import { Rod, type RodSpec } from './rod';
@@ -60,16 +61,13 @@ interface Faucet {
 export const MAX_FRAME_DT = 0.1;
 /** surface kick per absorbed particle: dz = KICK · (particle volume / cell area) · min(speed, 3 m/s)/(1 m/s) */
 const KICK = 0.04;
-/** glass restitution and tangential friction for particles hitting the outside of glassware */
-const RESTITUTION = 0.15;
-const FRICTION = 0.6;
 
 const _p = new Vec3();
 const _l = new Vec3();
 const _o = new Vec3();
 const _t = new Vec3();
-const _w = new Vec3();
 const _rodScratch: RodInContainer = { submerged: 0, x: 0, z: 0 };
+const _hit: GlassHit = { x: 0, z: 0 };
 
 export class LiquidWorld {
   readonly dt: number;
@@ -438,75 +436,9 @@ export class LiquidWorld {
 
   /** Particle i against container c: absorbed into its liquid, or pushed off its glass. Returns true if absorbed. */
   private collide(c: Container, i: number): boolean {
-    const P = this.particles;
-    const bc = c.boundCentre;
-    const dx = P.px[i] - bc.x;
-    const dy = P.py[i] - bc.y;
-    const dz = P.pz[i] - bc.z;
-    const br = c.boundRadius;
-    if (dx * dx + dy * dy + dz * dz > br * br) return false;
-    _w.set(P.px[i], P.py[i], P.pz[i]);
-    c.toLocal(_w, _l);
-    const prof = c.shape.profile;
-    const H = prof.height;
-    const wall = c.shape.wall;
-    const rho = Math.hypot(_l.x, _l.z);
-    const rIn = prof.radiusAt(Math.max(0, Math.min(H, _l.y)));
-    const n = c.up;
-    if (_l.y >= 0 && _l.y <= H && rho < rIn) {
-      // Inside the cavity: absorbed where it meets the liquid, the bottom or the inner wall.
-      const below = n.x * _l.x + n.y * _l.y + n.z * _l.z <= c.planeOffset;
-      if (below || _l.y < 0.001 || rho > rIn - 0.0005) {
-        this.absorbInto(c, i, _l.x, _l.z);
-        return true;
-      }
-      return false;
-    }
-    // A fast particle can cross the glass within one step. If it was inside the cavity a step
-    // ago and has not left over the top, it met the wall or the bottom: absorbed there.
-    _w.set(P.px[i] - P.vx[i] * this.dt, P.py[i] - P.vy[i] * this.dt, P.pz[i] - P.vz[i] * this.dt);
-    c.toLocal(_w, _p);
-    const rhoPrev = Math.hypot(_p.x, _p.z);
-    if (_p.y >= 0 && _p.y <= H && rhoPrev < prof.radiusAt(_p.y) && _l.y <= H) {
-      this.absorbInto(c, i, _p.x, _p.z);
-      return true;
-    }
-    if (_l.y > H || _l.y < -wall) return false;
-    if (rho < rIn + wall) {
-      // In the glass: push out through the nearer face (outside, or over the rim into the cavity).
-      const toOuter = rIn + wall - rho;
-      const toInner = rho - rIn;
-      const ux = rho > 1e-9 ? _l.x / rho : 1;
-      const uz = rho > 1e-9 ? _l.z / rho : 0;
-      let target: number;
-      if (_l.y > H - 0.003 && toInner < toOuter) target = rIn - 0.0008;
-      else target = rIn + wall + 0.0005;
-      _l.x = ux * target;
-      _l.z = uz * target;
-      c.toWorld(_l, _p);
-      P.px[i] = _p.x;
-      P.py[i] = _p.y;
-      P.pz[i] = _p.z;
-      // Reflect the velocity relative to the glass across the wall's normal (world).
-      _l.set(ux, 0, uz);
-      c.orientation.rotate(_l, _o);
-      const v = c.kin.velocity;
-      const rvx = P.vx[i] - v.x;
-      const rvy = P.vy[i] - v.y;
-      const rvz = P.vz[i] - v.z;
-      const sign = target > rIn ? 1 : -1;
-      const vn = (rvx * _o.x + rvy * _o.y + rvz * _o.z) * sign;
-      if (vn < 0) {
-        const tx = rvx - vn * sign * _o.x;
-        const ty = rvy - vn * sign * _o.y;
-        const tz = rvz - vn * sign * _o.z;
-        const nx = -RESTITUTION * vn * sign;
-        P.vx[i] = v.x + tx * (1 - FRICTION * 0.1) + nx * _o.x;
-        P.vy[i] = v.y + ty * (1 - FRICTION * 0.1) + nx * _o.y;
-        P.vz[i] = v.z + tz * (1 - FRICTION * 0.1) + nx * _o.z;
-      }
-    }
-    return false;
+    if (!collideWithGlass(c, this.particles, i, this.dt, _hit)) return false;
+    this.absorbInto(c, i, _hit.x, _hit.z);
+    return true;
   }
 
   private absorbInto(c: Container, i: number, lx: number, lz: number): void {
