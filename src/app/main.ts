@@ -4,12 +4,18 @@
 
 import './style.css';
 import { vrButton } from '../input/vrButton';
+import { watchContextLoss } from './faults/contextLoss';
+import { Notices } from './faults/notice';
+import { installHardening } from './fuzz/index';
+import { installListenerCount } from './fuzz/listenerCount';
 import { createLabApp, pageI18n } from './labApp';
 import { parseParams } from './params';
 import { installHook } from './testHook';
 
 async function boot(): Promise<void> {
   const params = parseParams(location.search);
+  for (const w of params.warnings) console.warn(`ignored URL parameter ${w}`);
+  if (params.ea) installListenerCount();
   let xrDevice: unknown = null;
   if (params.xrEmulate) {
     const { XRDevice, metaQuest3 } = await import('iwer');
@@ -19,6 +25,9 @@ async function boot(): Promise<void> {
   }
   const root = document.getElementById('app')!;
   const { lab, session } = createLabApp(root, { particles: params.particles, search: location.search });
+  if (params.fuzz || params.ea) installHardening(lab, { ...params, xrDevice });
+  const notices = new Notices(root);
+  watchContextLoss(lab.view.renderer, lab.view.scene, notices, { lost: () => lab.i18n.t('faults.contextLost') });
   if (params.stress > 0) lab.stressFaucet(params.stress);
   lab.hud.toolbar.appendChild(vrButton(lab.view.renderer, () => undefined, lab.i18n));
   if (params.perf) lab.hud.toggleFrameTime();

@@ -7,10 +7,14 @@ import { parseArgs } from 'node:util';
 import { ExperimentError, parseExperiment } from '../experiment/index';
 import { ExperimentRun } from '../lab/experiment-run';
 import type { WorldReport } from '../liquid/report';
+import { replayMain } from './replay';
 
 const USAGE = `usage: meniscus run FILE [--json] [--dt S] [--until S]
+       meniscus replay LOG.json [--json]
 
   run FILE     simulate the experiment file headless and print its report
+  replay LOG   replay a browser action log (npm run fuzz writes them to artifacts/), check
+               the invariants and compare the totals with the browser's (exit 1 if not)
   --json       print one report object (JSON) to stdout
   --dt S       the fixed time step in seconds (default 1/120, between 1e-4 and 0.05)
   --until S    simulate until S seconds (default: the file's until_s)
@@ -43,6 +47,7 @@ export function main(argv: string[], out: (s: string) => void, err: (s: string) 
     return 0;
   }
   const [cmd, file, ...rest] = positionals;
+  if (cmd === 'replay' && file && rest.length === 0) return replayMain(file, !!values.json, out, err);
   if (cmd !== 'run' || !file || rest.length > 0) {
     err(USAGE);
     return 2;

@@ -1,0 +1,48 @@
+// `meniscus replay LOG.json [--json]`: replays a browser action log (written by ?fuzz, see
+// src/app/fuzz/ActionLog.ts and scripts/fuzz.mjs) headless on the same bench, checks the
+// invariants after every frame as ?ea does, and compares the final totals with the browser's.
+// Exit codes: 0 replayed with every invariant holding and the totals matching; 1 an invariant
+// broke or the totals differ (the failure is reproduced); 2 unreadable or invalid log.
+
+import { readFileSync } from 'node:fs';
+import { parseActionLog, replay } from '../app/fuzz/replay';
+
+export function replayMain(file: string, json: boolean, out: (s: string) => void, err: (s: string) => void): number {
+  let text: string;
+  try {
+    text = readFileSync(file, 'utf8');
+  } catch (e) {
+    err(`meniscus: cannot read ${file}: ${(e as NodeJS.ErrnoException).code ?? (e as Error).message}\n`);
+    return 2;
+  }
+  let log: ReturnType<typeof parseActionLog>;
+  try {
+    log = parseActionLog(text);
+  } catch (e) {
+    err(`${file}: ${(e as Error).message}\n`);
+    return 2;
+  }
+  const r = replay(log);
+  const t = r.world.totals();
+  const summary = {
+    file,
+    seed: log.seed,
+    mode: log.mode,
+    entries: r.frames,
+    steps: r.steps,
+    time_s: r.world.time,
+    totals_mL: Object.fromEntries(Object.entries(t).map(([k, v]) => [k, v * 1e6])),
+    violation: r.violation,
+    browser_failure: log.failure ?? null,
+    totals_match_browser: log.final ? r.mismatches.length === 0 : null,
+    mismatches: r.mismatches,
+  };
+  if (json) out(`${JSON.stringify(summary, null, 2)}\n`);
+  else {
+    out(`replayed ${file}: seed ${log.seed ?? '-'}, ${log.mode}, ${r.steps} steps (${r.world.time.toFixed(2)} s)\n`);
+    out(`  totals: ${(t.inContainers * 1e6).toFixed(6)} mL in glass, ${(t.inFlight * 1e6).toFixed(6)} in flight, ${(t.spilled * 1e6).toFixed(6)} spilled, ${(t.drained * 1e6).toFixed(6)} drained, drift ${(t.drift * 1e6).toExponential(2)} mL\n`);
+    if (log.final) out(r.mismatches.length ? `  DIFFERS from the browser: ${r.mismatches.map((m) => `${m.key} ${m.browser} vs ${m.replay}`).join(', ')}\n` : '  matches the browser\'s totals bit for bit\n');
+    out(r.violation ? `  INVARIANT BROKEN at entry ${r.violation.frame}: ${r.violation.invariant}: ${r.violation.message}\n` : '  every invariant held\n');
+  }
+  return r.violation || r.mismatches.length ? 1 : 0;
+}
