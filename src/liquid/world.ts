@@ -5,13 +5,13 @@
 // = initial + sourced, to floating point. Units: SI (m, m³, s).
 
 import { Container, type ContainerSpec } from './container';
-import { lipHeight } from './geometry/shape';
 import type { Quat } from './math/quat';
 import { Rng } from './math/rng';
 import { Vec3 } from './math/vec3';
+import { emitLipStream } from './pouring/lip-stream';
 import { collideWithGlass, type GlassHit } from './particles/glass-collision';
 import { ParticlePool } from './particles/pool';
-import { GRAVITY, weirExitSpeed, weirFlow } from './pouring/weir';
+import { GRAVITY, weirFlow } from './pouring/weir';
 import { Rod, type RodSpec } from './rod';
 import { ContainerStirring, type RodInContainer } from './stirring';
 import { StepTimer } from './step-timer';
@@ -62,10 +62,6 @@ export const MAX_FRAME_DT = 0.1;
 /** surface kick per absorbed particle: dz = KICK · (particle volume / cell area) · min(speed, 3 m/s)/(1 m/s) */
 const KICK = 0.04;
 
-const _p = new Vec3();
-const _l = new Vec3();
-const _o = new Vec3();
-const _t = new Vec3();
 const _rodScratch: RodInContainer = { submerged: 0, x: 0, z: 0 };
 const _hit: GlassHit = { x: 0, z: 0 };
 
@@ -322,47 +318,7 @@ export class LiquidWorld {
 
   /** Turns a container's pending outflow into whole particles at its lip, keeping the remainder. */
   private emitPending(c: Container): void {
-    const pv = this.particleVolume;
-    if (c.pending < pv) return;
-    const K = this.tracers;
-    const phi = c.lip.phi;
-    const shape = c.shape;
-    const r = shape.profile.radiusAt(shape.profile.height);
-    const cos = Math.cos(phi);
-    const sin = Math.sin(phi);
-    const speed = weirExitSpeed(c.head, this.gravity);
-    // Direction of the stream: outward over the lip while nearly upright, turning to the
-    // way the mouth faces (downward past 90°) as the tilt grows. Magnitude at most 1.
-    _l.set(cos, 0, sin);
-    c.orientation.rotate(_l, _o);
-    _l.set(0, 1, 0);
-    c.orientation.rotate(_l, _t);
-    const upright = Math.max(0, _t.y);
-    _o.set(_t.x + _o.x * upright, Math.min(0, _t.y) + _o.y * upright, _t.z + _o.z * upright);
-    const dl = _o.length();
-    if (dl > 1) _o.scale(1 / dl);
-    _l.set(-sin, 0, cos);
-    c.orientation.rotate(_l, _t);
-    const width = shape.weirWidth;
-    const conc = this.scratchConc;
-    const inv = 1 / c.pending;
-    for (let k = 0; k < K; k++) conc[k] = c.pendingTracer[k] * inv;
-    const lipY = lipHeight(shape, phi);
-    const reach = r + shape.wall + 0.0015;
-    while (c.pending >= pv && !this.particles.full) {
-      const j = this.rng.signed() * 0.5 * width;
-      _l.set(cos * reach - sin * j * 0.3, lipY, sin * reach + cos * j * 0.3);
-      c.toWorld(_l, _p);
-      _p.y += Math.min(c.head, 0.01) * 0.5 * this.rng.next();
-      const sp = speed * (0.85 + 0.3 * this.rng.next());
-      const v = c.kin.velocity;
-      this.particles.spawn(_p.x, _p.y, _p.z, _o.x * sp + v.x + _t.x * this.rng.signed() * 0.02, _o.y * sp + v.y, _o.z * sp + v.z + _t.z * this.rng.signed() * 0.02, pv, conc);
-      c.pending -= pv;
-      for (let k = 0; k < K; k++) c.pendingTracer[k] -= conc[k] * pv;
-    }
-    if (c.pending < 1e-18) {
-      c.pending = 0;
-    }
+    emitLipStream(c, this.particles, this.rng, this.particleVolume, this.gravity, this.scratchConc);
   }
 
   private runFaucet(f: Faucet, dt: number): void {
