@@ -48,7 +48,11 @@ describe('no markup from strings', () => {
 
 describe('served Content-Security-Policy', () => {
   it('has no unsafe-eval or unsafe-inline, scripts only from self, and is sent with every response', async () => {
-    const { startServer, CSP } = await import('../../scripts/serve.mjs');
+    const serveModule = '../../scripts/serve.mjs';
+    const { startServer, CSP } = (await import(serveModule)) as {
+      CSP: string;
+      startServer(o: { dir: string; port: number }): Promise<{ server: { close(): void }; url: string }>;
+    };
     const dir = join(ROOT, 'tests', 'fixtures', 'csp-site');
     const { server, url } = await startServer({ dir, port: 0 });
     try {
