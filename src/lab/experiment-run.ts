@@ -49,7 +49,7 @@ export class ExperimentRun {
     this.compiled = compileExperiment(experiment);
     const hasFaucet = experiment.actions.some((a) => a.kind === 'faucet');
     const bench = buildLabBench({
-      containers: experiment.containers.map((c) => ({ id: c.id, shape: c.shape, position: c.pose.position, orientation: c.pose.quaternion, volume_m3: c.contents.volume, parts: c.contents.parts, color: c.contents.color })),
+      containers: experiment.containers.map((c) => ({ id: c.id, shape: c.shape, position: c.pose.position, orientation: c.pose.quaternion, volume_m3: c.contents.volume, parts: c.contents.parts, color: c.contents.color, inflowColor: c.contents.inflowColor })),
       droppers: experiment.droppers,
       rods: experiment.rods.map((r) => ({ id: r.id, position: r.pose.position, orientation: r.pose.quaternion, radius: r.radius, length: r.length })),
       faucet: { position: new Vec3(...DEFAULT_FAUCET_POSITION), flow: 0 },

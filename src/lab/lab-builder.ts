@@ -9,6 +9,7 @@ import { speciationColourInto, Speciator } from '../chem/index';
 import type { ContainerShape } from '../liquid/geometry/shape';
 import type { Quat } from '../liquid/math/quat';
 import type { Vec3 } from '../liquid/math/vec3';
+import { hexToDye } from '../liquid/dye';
 import { linearToHex } from '../liquid/math/srgb';
 import { type WorldReport, worldReport } from '../liquid/report';
 import { LiquidWorld, MAX_FRAME_DT } from '../liquid/world';
@@ -25,6 +26,8 @@ export interface BenchContainer {
   parts: readonly PrimaryPart[];
   /** a dye colour '#rrggbb' on top of the chemistry, or null */
   color: string | null;
+  /** the colour clear liquid arriving here is drawn with (the file's `inflow_color`), or null */
+  inflowColor?: string | null;
   gridN?: number;
 }
 
@@ -80,6 +83,7 @@ export function buildLabBench(spec: BenchSpec): LabBench {
       tracer: table.tracerConc(primaryOf.get(c.id) ?? -1),
       ...(c.gridN ? { gridN: c.gridN } : {}),
     });
+    if (c.inflowColor) world.container(c.id).inflowDye = Float64Array.from(hexToDye(c.inflowColor));
   }
   for (const r of spec.rods) world.addRod({ id: r.id, position: r.position, orientation: r.orientation, radius: r.radius, length: r.length });
   const concOf = new Map<string, Float64Array>();
