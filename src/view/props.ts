@@ -163,11 +163,11 @@ export function dropperBottle(id: string, name: string, sub: string, rgb: readon
   bulb.scale.y = 1.6;
   bulb.position.y = 0.088;
   const hex = `#${[0, 1, 2].map((i) => Math.round(Math.min(1, rgb[i]) ** (1 / 2.2) * 255).toString(16).padStart(2, '0')).join('')}`;
-  const tag = new Mesh(new PlaneGeometry(0.03, 0.018), new MeshBasicMaterial({ map: label(name, sub) }));
+  const tag = new Mesh(new PlaneGeometry(0.032, 0.022), new MeshBasicMaterial({ map: label(name, sub) }));
   tag.position.set(0, 0.03, 0.0172);
   tag.userData.label = true;
   const dot = new Mesh(new PlaneGeometry(0.006, 0.006), new MeshBasicMaterial({ color: hex }));
-  dot.position.set(0.011, 0.041, 0.0173);
+  dot.position.set(0.012, 0.044, 0.0173);
   for (const m of [body, neck, cap, bulb, tag, dot]) m.userData.pickId = id;
   g.add(body, neck, cap, bulb, tag, dot);
   return g;
