@@ -5,7 +5,8 @@
 // curve, and the language switcher; in VR the LessonBoard behind the bench shows the step and
 // hints, and a controller ray on its buttons asks for a hint or hands in.
 // `replay` (a validated ?replay=N) plays the lesson's own script through the same pose path as
-// the hands (Grabbables.setPose before each fixed step) and its drips through Lab.dropAt.
+// the hands (Grabbables.setPose before each fixed step) and its drips through Lab.dropAt; the
+// questions are then the learner's (the browser tests answer them through the panel).
 
 import { Vector3 } from 'three';
 import { type CompiledExperiment, compileExperiment } from '../experiment/index';
@@ -180,15 +181,7 @@ export class LessonSession {
     if (this.replayDone && this.compiled) {
       this.compiled = null;
       this.lab.beforeStep = null;
-      this.answerScript();
     }
-  }
-
-  /** A replay ends by giving the script's answers, as the headless play-through does. */
-  private answerScript(): void {
-    const p = this.player;
-    if (!p || !this.lesson) return;
-    for (const a of this.lesson.data.script.answers ?? []) p.answer(a.question, typeof a.value === 'object' ? p.unknowns[a.value.unknown] : a.value);
   }
 
   /** For the test hook: what the VR board shows, and a button's scene point. */

@@ -4,11 +4,52 @@
 // the live lab, the same checks as headless — reports it completed. Along the way: the side
 // panel shows the step, the notebook logs drops and pH readings and plots the titration curve,
 // the precipitate shows turbid on screen, and both languages render with no missing keys.
+import { readFileSync, readdirSync } from 'node:fs';
 import { join } from 'node:path';
 import { readPng } from './png.mjs';
 import { assert, openLab, report } from './harness.mjs';
 
+const LESSON_DIR = new URL('../../lessons/', import.meta.url);
+const FILES = Object.fromEntries(
+  readdirSync(LESSON_DIR)
+    .filter((f) => f.endsWith('.json'))
+    .map((f) => JSON.parse(readFileSync(new URL(f, LESSON_DIR), 'utf8')))
+    .map((d) => [d.id, d]),
+);
 const LESSONS = ['colour-mixing', 'acid-base-titration', 'btb-household', 'precipitation', 'copper-ammonia', 'iron-thiocyanate'];
+
+/** The steepest point of a container's pH readings (the notebook's titration curve): added mL there. */
+function equivalence_mL(entries, container) {
+  const c = entries.filter((e) => e.kind === 'pH' && e.container === container);
+  let best = -1;
+  let at = null;
+  for (let i = 1; i < c.length; i++) {
+    const dv = c[i].added_mL - c[i - 1].added_mL;
+    if (!(dv > 1e-9)) continue;
+    const slope = Math.abs(c[i].pH - c[i - 1].pH) / dv;
+    if (slope > best) {
+      best = slope;
+      at = (c[i].added_mL + c[i - 1].added_mL) / 2;
+    }
+  }
+  return at;
+}
+
+/** Answers every question through the side panel as a learner: choices from the lesson's script, the titration's concentration from the curve. */
+async function answerInPanel(page, lesson) {
+  for (const a of lesson.script.answers ?? []) {
+    const box = page.locator(`.lesson-question[data-question="${a.question}"]`);
+    if (typeof a.value === 'object') {
+      const V = equivalence_mL(await page.evaluate(() => window.meniscus.notebook()), lesson.apparatus.containers[0].id);
+      const c = (0.1 * V) / 10;
+      console.log(`       ${a.question}: end point at ${V?.toFixed(2)} mL → ${c.toFixed(4)} mol/L`);
+      await box.locator('.lesson-input').fill(c.toFixed(4));
+    } else await box.locator(`input[type=radio][value="${a.value}"]`).check();
+    await box.locator('.lesson-answer').click();
+    await page.waitForTimeout(150);
+  }
+  if (await page.locator('.lesson-finish').count()) await page.locator('.lesson-finish').click();
+}
 
 const lessonState = (page) => page.evaluate(() => window.meniscus.lesson());
 
@@ -44,7 +85,10 @@ export async function everyLessonRunsInTheBrowser({ context, url, artifacts }) {
     const first = await lessonState(page);
     assert(first && first.lessonId === id && !first.completed, `${id}: the lesson loaded and is in progress`);
     assert((await page.textContent('.lesson-panel')).length > 20, `${id}: the side panel shows the lesson`);
-    const s = await waitLesson(page, (x) => x.completed, 120_000);
+    const done = await waitLesson(page, (x) => x.steps.every((st) => st.done), 120_000);
+    assert(done.steps.every((st) => st.done), `${id}: every step done in the browser (${JSON.stringify(done.steps)})`);
+    await answerInPanel(page, FILES[id]);
+    const s = await waitLesson(page, (x) => x.completed && x.finished, 5_000);
     await page.screenshot({ path: join(artifacts, `lesson-${id}.png`) });
     const nb = await page.evaluate(() => window.meniscus.notebook());
     console.log(`     ${id}: ${s.steps.filter((x) => x.done).length}/${s.steps.length} steps, score ${s.score.raw}/${s.score.max}, ${s.status}, ${nb.length} notebook entries (${((Date.now() - t0) / 1000).toFixed(1)} s)`);
