@@ -38,7 +38,7 @@ async function run(kind) {
     const page = await browser.context.newPage();
     await page.setViewportSize({ width: 1280, height: 720 });
     const t0 = Date.now();
-    await page.goto(url);
+    await page.goto(`${url}?autosave=off`);
     await page.waitForFunction(() => window.meniscus !== undefined);
     await page.evaluate(() => window.meniscus.ready);
     const loadToFirstFrame = Date.now() - t0;
@@ -115,7 +115,7 @@ async function particleRun(kind, renderer) {
   try {
     const page = await browser.context.newPage();
     await page.setViewportSize({ width: 1280, height: 720 });
-    await page.goto(`${url}?stress=15000&particles=${renderer}`);
+    await page.goto(`${url}?stress=15000&particles=${renderer}&autosave=off`);
     await page.waitForFunction(() => window.meniscus !== undefined);
     await page.evaluate(() => window.meniscus.ready);
     await page.waitForTimeout(4000);

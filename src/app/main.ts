@@ -10,6 +10,7 @@ import { installHardening } from './fuzz/index';
 import { installListenerCount } from './fuzz/listenerCount';
 import { createLabApp, pageI18n } from './labApp';
 import { parseParams } from './params';
+import { installPersistence } from './persist/index';
 import { installHook } from './testHook';
 
 async function boot(): Promise<void> {
@@ -28,10 +29,12 @@ async function boot(): Promise<void> {
   if (params.fuzz || params.ea) installHardening(lab, { ...params, xrDevice });
   const notices = new Notices(root);
   watchContextLoss(lab.view.renderer, lab.view.scene, notices, { lost: () => lab.i18n.t('faults.contextLost') });
+  const persisted = installPersistence(lab, { bench: session.lesson?.id ?? 'explore', root, notices, t: (k) => lab.i18n.t(k), enabled: !params.noAutosave && !params.fuzz });
   if (params.stress > 0) lab.stressFaucet(params.stress);
   lab.hud.toolbar.appendChild(vrButton(lab.view.renderer, () => undefined, lab.i18n));
   if (params.perf) lab.hud.toggleFrameTime();
   installHook(lab, lab.firstFrameDone, xrDevice, session);
+  await persisted; // the saved lab is back before the first frame
   lab.start();
 }
 

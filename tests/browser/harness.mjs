@@ -8,7 +8,9 @@ export async function openLab(context, url, query = '') {
   });
   page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
   await page.setViewportSize({ width: 1024, height: 640 });
-  await page.goto(url + query);
+  // every test starts from the bench layout, not from the previous test's autosave
+  const q = query.includes('autosave') ? query : `${query}${query.includes('?') ? '&' : '?'}autosave=off`;
+  await page.goto(url + q);
   await page.waitForFunction(() => window.meniscus !== undefined, null, { timeout: 30_000 });
   await page.evaluate(() => window.meniscus.ready);
   return { page, errors };
