@@ -66,7 +66,7 @@ export class LessonSession {
     });
     if (this.player) {
       const board = new LessonBoard();
-      board.mesh.position.set(LAB_OFFSET.x - 0.05, LAB_OFFSET.y + 0.42, LAB_OFFSET.z - 0.36);
+      board.mesh.position.set(LAB_OFFSET.x - 0.05, LAB_OFFSET.y + 0.45, LAB_OFFSET.z - 0.38);
       board.mesh.rotation.x = -0.12;
       lab.view.scene.add(board.mesh);
       // in VR only: on desktop the side panel shows the same
@@ -114,7 +114,10 @@ export class LessonSession {
 
   private point(id: string | null): boolean {
     if (!id || !this.player) return false;
-    if (id === 'hint') this.player.showHint();
+    if (id.startsWith('choice:')) {
+      const [, q, c] = id.split(':');
+      this.player.answer(q, c);
+    } else if (id === 'hint') this.player.showHint();
     else if (id === 'finish' && !this.player.state.finished) this.player.finish();
     return true;
   }
@@ -129,13 +132,18 @@ export class LessonSession {
     const shown = step ? (step.hints ?? []).slice(0, st.hints[step.id] ?? 0).map(tx) : [];
     const more = !!step && (step.hints?.length ?? 0) > shown.length;
     const status = st.finished ? t(st.status === 'passed' ? 'lesson.passed' : 'lesson.failed') : t('lesson.inProgress');
+    // every step done: the first open choice question can be answered by pointing; numeric ones on the desktop panel
+    const open = !step && !st.finished ? p.lesson.questions.find((q) => !st.answers[q.id]?.correct && (st.answers[q.id]?.attempts ?? 0) < (q.max_attempts ?? Infinity)) : undefined;
+    const choice = open?.kind === 'choice' ? open : undefined;
+    const last = open ? st.answers[open.id] : undefined;
     this.board.draw({
       title: tx(p.lesson.data.title),
       step: step ? t('lesson.step', { n: st.stepIndex + 1, total: st.steps.length }) : t('lesson.allStepsDone'),
-      instructions: step ? tx(step.instructions) : p.lesson.questions.length ? t('vr.answerOnDesktop') : '',
+      instructions: step ? tx(step.instructions) : open ? `${tx(open.prompt)}${last && !last.correct ? ` (${t('lesson.wrong')})` : ''}${choice ? '' : ` — ${t('vr.answerOnDesktop')}`}` : '',
       hints: shown,
       progress: st.progress,
       status,
+      ...(choice ? { choices: choice.choices.map((c) => ({ id: `choice:${choice.id}:${c.id}`, label: tx(c.text) })) } : {}),
       buttons: [
         { id: 'hint', label: more ? t('lesson.hint') : t('lesson.noMoreHints'), enabled: more },
         { id: 'finish', label: t('lesson.finish'), enabled: !st.finished },
@@ -185,13 +193,14 @@ export class LessonSession {
   }
 
   /** For the test hook: what the VR board shows, and a button's scene point. */
-  boardState(): { content: unknown; hint: { x: number; y: number; z: number } | null; finish: { x: number; y: number; z: number } | null } | null {
+  boardState(): { content: unknown; points: Record<string, { x: number; y: number; z: number }> } | null {
     const b = this.board;
-    if (!b) return null;
-    const pt = (id: string) => {
+    if (!b?.content) return null;
+    const points: Record<string, { x: number; y: number; z: number }> = {};
+    for (const id of [...(b.content.choices ?? []).map((c) => c.id), ...b.content.buttons.map((x) => x.id)]) {
       const v = b.buttonPoint(id, _v);
-      return v ? { x: v.x, y: v.y, z: v.z } : null;
-    };
-    return { content: JSON.parse(JSON.stringify(b.content)), hint: pt('hint'), finish: pt('finish') };
+      if (v) points[id] = { x: v.x, y: v.y, z: v.z };
+    }
+    return { content: JSON.parse(JSON.stringify(b.content)), points };
   }
 }

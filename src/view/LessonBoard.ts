@@ -1,6 +1,6 @@
 // The lesson player in VR (issue 6): a board standing behind the bench, drawn into a
-// CanvasTexture — the lesson title, the current step, the hints shown, progress and a row of
-// buttons — that a controller ray can point at. hit() maps a ray to a button id through the
+// CanvasTexture — the lesson title, the current step, the hints shown, progress, a choice
+// question's answers as rows and a row of buttons — that a controller ray can point at. hit() maps a ray to a button id through the
 // plane's uv. The app decides what the buttons do; this file only draws and hit-tests.
 
 import { CanvasTexture, DoubleSide, Mesh, MeshBasicMaterial, PlaneGeometry, Raycaster, SRGBColorSpace, type Vector3 } from 'three';
@@ -13,6 +13,8 @@ export interface BoardContent {
   /** 0..1 */
   progress: number;
   status: string;
+  /** full-width rows above the buttons (a choice question's answers), pointed at like buttons */
+  choices?: readonly { id: string; label: string }[];
   buttons: readonly { id: string; label: string; enabled: boolean }[];
 }
 
@@ -21,17 +23,18 @@ const H = 640;
 const FONT = "sans-serif, 'Noto Sans CJK JP'";
 const BUTTON_Y = H - 110;
 const BUTTON_H = 80;
+const ROW_H = 54;
 
 export class LessonBoard {
   readonly mesh: Mesh<PlaneGeometry, MeshBasicMaterial>;
   private readonly canvas = document.createElement('canvas');
   private readonly texture: CanvasTexture;
   private readonly raycaster = new Raycaster();
-  private boxes: { id: string; x0: number; x1: number; enabled: boolean }[] = [];
+  private boxes: { id: string; x0: number; x1: number; y0: number; y1: number; enabled: boolean }[] = [];
   /** the last content drawn (the test hook reads it) */
   content: BoardContent | null = null;
 
-  constructor(width_m = 0.56) {
+  constructor(width_m = 0.7) {
     this.canvas.width = W;
     this.canvas.height = H;
     this.texture = new CanvasTexture(this.canvas);
@@ -69,6 +72,19 @@ export class LessonBoard {
     ctx.font = `28px ${FONT}`;
     for (const h of c.hints) y = wrap(ctx, `• ${h}`, 48, y + 6, W - 96, 34, 3);
     this.boxes = [];
+    const rows = c.choices ?? [];
+    rows.forEach((r, i) => {
+      const y0 = BUTTON_Y - 16 - (rows.length - i) * (ROW_H + 8);
+      ctx.fillStyle = '#e4eef4';
+      ctx.fillRect(36, y0, W - 72, ROW_H);
+      ctx.strokeStyle = '#2d6a8a';
+      ctx.lineWidth = 3;
+      ctx.strokeRect(36, y0, W - 72, ROW_H);
+      ctx.fillStyle = '#14232c';
+      ctx.font = `28px ${FONT}`;
+      ctx.fillText(r.label, 52, y0 + 12, W - 104);
+      this.boxes.push({ id: r.id, x0: 36, x1: W - 36, y0, y1: y0 + ROW_H, enabled: true });
+    });
     const n = c.buttons.length;
     const bw = n ? Math.min(300, (W - 72 - 24 * (n - 1)) / n) : 0;
     c.buttons.forEach((b, i) => {
@@ -78,8 +94,8 @@ export class LessonBoard {
       ctx.fillStyle = '#ffffff';
       ctx.font = `bold 32px ${FONT}`;
       const tw = ctx.measureText(b.label).width;
-      ctx.fillText(b.label, x0 + (bw - tw) / 2, BUTTON_Y + 22, bw - 16);
-      this.boxes.push({ id: b.id, x0, x1: x0 + bw, enabled: b.enabled });
+      ctx.fillText(b.label, x0 + Math.max(8, (bw - tw) / 2), BUTTON_Y + 22, bw - 16);
+      this.boxes.push({ id: b.id, x0, x1: x0 + bw, y0: BUTTON_Y, y1: BUTTON_Y + BUTTON_H, enabled: b.enabled });
     });
     this.texture.needsUpdate = true;
   }
@@ -92,8 +108,7 @@ export class LessonBoard {
     if (!h?.uv) return null;
     const x = h.uv.x * W;
     const y = (1 - h.uv.y) * H;
-    if (y < BUTTON_Y || y > BUTTON_Y + BUTTON_H) return null;
-    return this.boxes.find((b) => b.enabled && x >= b.x0 && x <= b.x1)?.id ?? null;
+    return this.boxes.find((b) => b.enabled && x >= b.x0 && x <= b.x1 && y >= b.y0 && y <= b.y1)?.id ?? null;
   }
 
   /** The scene point (m) of a button's centre, for tests that aim a controller at it. */
@@ -102,7 +117,7 @@ export class LessonBoard {
     if (!b) return null;
     const g = this.mesh.geometry.parameters;
     this.mesh.updateWorldMatrix(true, false);
-    return out.set(((b.x0 + b.x1) / 2 / W - 0.5) * g.width, (0.5 - (BUTTON_Y + BUTTON_H / 2) / H) * g.height, 0).applyMatrix4(this.mesh.matrixWorld);
+    return out.set(((b.x0 + b.x1) / 2 / W - 0.5) * g.width, (0.5 - (b.y0 + b.y1) / 2 / H) * g.height, 0).applyMatrix4(this.mesh.matrixWorld);
   }
 
   dispose(): void {

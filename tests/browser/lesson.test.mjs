@@ -169,21 +169,10 @@ export async function bothLanguagesRender({ context, url, artifacts }) {
   assert(links.length === 6, `the picker lists the six lessons (${links})`);
 }
 
-export async function vrBoardPointAndHint({ context, url, artifacts }) {
-  const { page } = await openLab(context, url, '?lesson=acid-base-titration&xr=emulate&lang=en');
-  await page.click('#enter-vr');
-  await page.waitForFunction(() => window.meniscus.xrPresenting(), null, { timeout: 15_000 });
-  await page.evaluate(() => {
-    const d = window.meniscus.xrDevice;
-    d.position.set(0, 1.55, 0.05);
-    d.quaternion.set(Math.sin(-0.1), 0, 0, Math.cos(-0.1));
-  });
-  await page.waitForFunction(() => window.meniscus.xrHands().some((h) => h.handedness === 'right'), null, { timeout: 10_000 });
-  const board = await page.evaluate(() => window.meniscus.board());
-  assert(board?.hint, 'the VR board is in the scene with a hint button');
-  // the right controller in front of the board, its ray (−z) turned onto the hint button
-  const o = { x: board.hint.x + 0.05, y: board.hint.y + 0.1, z: board.hint.z + 0.45 };
-  const d = { x: board.hint.x - o.x, y: board.hint.y - o.y, z: board.hint.z - o.z };
+/** Aims the IWER right controller's ray (−z) at a scene point from 45 cm in front and pulls the trigger. */
+async function pointAndPull(page, target) {
+  const o = { x: target.x + 0.05, y: target.y + 0.1, z: target.z + 0.45 };
+  const d = { x: target.x - o.x, y: target.y - o.y, z: target.z - o.z };
   const n = Math.hypot(d.x, d.y, d.z);
   const u = [d.x / n, d.y / n, d.z / n];
   // the rotation taking (0, 0, −1) onto u: axis (0,0,−1) × u, angle acos(−u_z)
@@ -200,15 +189,56 @@ export async function vrBoardPointAndHint({ context, url, artifacts }) {
     [o, q],
   );
   await page.waitForTimeout(400);
-  const before = await lessonState(page);
   await page.evaluate(() => window.meniscus.xrDevice.controllers.right.updateButtonValue('trigger', 1));
   await page.waitForTimeout(300);
   await page.evaluate(() => window.meniscus.xrDevice.controllers.right.updateButtonValue('trigger', 0));
   await page.waitForTimeout(400);
+}
+
+async function enterVR(page) {
+  await page.click('#enter-vr');
+  await page.waitForFunction(() => window.meniscus.xrPresenting(), null, { timeout: 15_000 });
+  await page.evaluate(() => {
+    const d = window.meniscus.xrDevice;
+    d.position.set(0, 1.55, 0.05);
+    d.quaternion.set(Math.sin(-0.1), 0, 0, Math.cos(-0.1));
+  });
+  await page.waitForFunction(() => window.meniscus.xrHands().some((h) => h.handedness === 'right'), null, { timeout: 10_000 });
+}
+
+export async function vrBoardPointAndHint({ context, url, artifacts }) {
+  const { page } = await openLab(context, url, '?lesson=acid-base-titration&xr=emulate&lang=en');
+  await enterVR(page);
+  const board = await page.evaluate(() => window.meniscus.board());
+  assert(board?.points.hint, 'the VR board is in the scene with a hint button');
+  const before = await lessonState(page);
+  await pointAndPull(page, board.points.hint);
   const after = await lessonState(page);
   const b2 = await page.evaluate(() => window.meniscus.board());
   await page.screenshot({ path: join(artifacts, 'vr-board.png') });
   console.log(`     hints ${JSON.stringify(before.hints)} → ${JSON.stringify(after.hints)}; board hints ${JSON.stringify(b2.content.hints)}`);
   assert((after.hints.indicator ?? 0) === (before.hints.indicator ?? 0) + 1, 'pointing at Hint and pulling the trigger showed a hint');
   assert(b2.content.hints.length === 1, 'the board shows the hint');
+}
+
+export async function vrBoardAnswersChoices({ context, url, artifacts }) {
+  const { page } = await openLab(context, url, '?lesson=btb-household&xr=emulate&replay=8&lang=ja');
+  await enterVR(page);
+  await waitLesson(page, (x) => x.steps.every((st) => st.done), 60_000);
+  await page.waitForTimeout(300);
+  for (const a of FILES['btb-household'].script.answers) {
+    const board = await page.evaluate(() => window.meniscus.board());
+    const id = `choice:${a.question}:${a.value}`;
+    await page.screenshot({ path: join(artifacts, `vr-board-${a.question}.png`) });
+    assert(board.points[id], `the board offers ${id} (${Object.keys(board.points)})`);
+    await pointAndPull(page, board.points[id]);
+    const s = await lessonState(page);
+    assert(s.answers[a.question]?.correct, `answered ${a.question} by pointing (${JSON.stringify(s.answers)})`);
+  }
+  const board = await page.evaluate(() => window.meniscus.board());
+  await pointAndPull(page, board.points.finish);
+  const s = await lessonState(page);
+  await page.screenshot({ path: join(artifacts, 'vr-board-done.png') });
+  console.log(`     VR: ${s.status}, score ${s.score.raw}/${s.score.max}; board: ${board.content.status}`);
+  assert(s.finished && s.status === 'passed', `handed in from VR and passed (${s.status})`);
 }
