@@ -3,6 +3,7 @@
 // on renderer.setAnimationLoop (so it follows the headset's display rate in XR while the
 // world steps at its own fixed dt through its accumulator).
 
+import { hexToLinear, SOLIDS, SYSTEM } from '../chem/index';
 import type { I18n } from '../i18n/index';
 import { type LabBench, LabClock, labReport, primaryDensities, WATER_PRIMARY } from '../lab/lab-builder';
 import { COLOUR_CHANNELS } from '../liquid/mixing';
@@ -99,8 +100,13 @@ export class Lab {
     v.addStatic(bench(BENCH, SINK.min, SINK.max, SINK.faucet));
     v.addStatic(testTubeRack(0.16, -0.16, 3, 0.04));
     const t = this.i18n.t;
+    const solidRGB = new Float32Array(SYSTEM.solidIds.length * 3).fill(0.8);
+    SYSTEM.solidIds.forEach((id, i) => {
+      const s = SOLIDS.find((x) => x.id === id);
+      if (s) solidRGB.set(hexToLinear(s.colour), 3 * i);
+    });
     for (const c of this.world.containers) {
-      v.addContainer(c, this.bench.chemistry.container(c.id));
+      v.addContainer(c, this.bench.chemistry.container(c.id), solidRGB);
       const spec = this.layout.containers.find((s) => s.id === c.id)!;
       this.names.set(c.id, spec.name);
       this.grabbables.add({ id: c.id, name: this.text(spec.name), kind: 'container', position: c.position.clone(), orientation: c.orientation.clone(), grabHeight: c.shape.profile.height * 0.6 });

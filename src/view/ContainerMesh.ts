@@ -41,6 +41,8 @@ export class ContainerMesh {
   constructor(
     readonly container: ContainerView,
     private readonly chemistry: ChemistryView | null = null,
+    /** linear RGB of each solid phase (3 per solid, the chemistry's solid order), for the settled layer */
+    private readonly solidColours: Float32Array | null = null,
   ) {
     const shape = container.shape;
     this.glass = new Mesh(glassGeometry(shape), glassMaterial());
@@ -101,12 +103,22 @@ export class ContainerMesh {
   /** The settled share of the precipitate as a darker layer on the floor of the glass. */
   private syncSediment(): void {
     const sed = this.chemistry?.sediment;
+    const sc = this.solidColours;
     let settled = 0;
     let all = 0;
+    let r = 0;
+    let g = 0;
+    let b = 0;
     if (sed) {
       for (let i = 0; i < sed.settled_mol.length; i++) {
-        settled += sed.settled_mol[i];
-        all += sed.settled_mol[i] + sed.suspended_mol[i];
+        const n = sed.settled_mol[i];
+        settled += n;
+        all += n + sed.suspended_mol[i];
+        if (sc && n > 0) {
+          r += n * sc[3 * i];
+          g += n * sc[3 * i + 1];
+          b += n * sc[3 * i + 2];
+        }
       }
     }
     const show = settled > 1e-9 && all > 0;
@@ -114,7 +126,9 @@ export class ContainerMesh {
     if (!show) return;
     const m = this.sediment.material;
     m.opacity = Math.min(0.95, 0.25 + 0.7 * (settled / all));
-    m.color.copy(this.colour).multiplyScalar(0.72);
+    // the solid's own colour (mole-weighted), a little shaded; the liquid's without a table
+    if (sc) m.color.setRGB(r / settled, g / settled, b / settled).multiplyScalar(0.8);
+    else m.color.copy(this.colour).multiplyScalar(0.72);
   }
 
   /** Re-read the colour lattices (callers spread this over frames: colours change slowly). */

@@ -78,8 +78,8 @@ export class LabView {
     window.addEventListener('resize', () => this.resize());
   }
 
-  addContainer(c: ContainerView, chemistry: ChemistryView | null = null): ContainerMesh {
-    const m = new ContainerMesh(c, chemistry);
+  addContainer(c: ContainerView, chemistry: ChemistryView | null = null, solidColours: Float32Array | null = null): ContainerMesh {
+    const m = new ContainerMesh(c, chemistry, solidColours);
     this.containers.set(c.id, m);
     m.refreshColours();
     this.lab.add(m.group);
