@@ -242,3 +242,26 @@ export async function vrBoardAnswersChoices({ context, url, artifacts }) {
   console.log(`     VR: ${s.status}, score ${s.score.raw}/${s.score.max}; board: ${board.content.status}`);
   assert(s.finished && s.status === 'passed', `handed in from VR and passed (${s.status})`);
 }
+
+export async function settledPrecipitateAtTheBottom({ context, url, artifacts }) {
+  const { page } = await openLab(context, url, '?lesson=precipitation&replay=8&lang=en');
+  const t0 = Date.now();
+  let r = await report(page);
+  // wait until most of it has settled: the liquid above clears
+  while (!((r.containers.lead.solids_settled_mg?.PbI2 ?? 0) > 10 && r.containers.lead.turbidity < 0.2) && Date.now() - t0 < 90_000) {
+    await page.waitForTimeout(500);
+    r = await report(page);
+  }
+  const file = join(artifacts, 'precipitate-settled.png');
+  const p = await page.evaluate(() => window.meniscus.clientPoint('lead', 0.0035));
+  await page.screenshot({ path: file });
+  const m = await page.evaluate(([h]) => window.meniscus.clientPoint('lead', h), [(r.containers.lead.level_mm / 1000) * 0.7]);
+  const png = readPng(file);
+  const px = png.mean(Math.round(p.x), Math.round(p.y), 1);
+  const above = png.mean(Math.round(m.x), Math.round(m.y), 1);
+  const yellowness = (c) => (c[0] + c[1]) / 2 - c[2];
+  console.log(`     lead tube: PbI2 settled ${JSON.stringify(r.containers.lead.solids_settled_mg)}, turbidity ${r.containers.lead.turbidity.toFixed(2)}; bottom ${px.map(Math.round)}, above ${above.map(Math.round)}`);
+  assert((r.containers.lead.solids_settled_mg?.PbI2 ?? 0) > 10 && r.containers.lead.turbidity < 0.2, 'the lead(II) iodide settled and the liquid cleared');
+  assert(yellowness(px) > 35, `a yellow layer of PbI2 lies at the bottom (${px})`);
+  assert(yellowness(px) > yellowness(above) + 20, `the liquid above is clearer than the layer (${above} vs ${px})`);
+}
