@@ -109,14 +109,22 @@ export async function titrationNotebookAndCurve({ context, url, artifacts }) {
   assert(drops >= 20 && pH.length >= 10, 'the notebook logged drops and pH readings');
   assert(pH[0].pH > 11 && pH.at(-1).pH < 8.2, 'the pH readings go from basic to past the end point');
   const file = join(artifacts, 'lesson-titration-panel.png');
+  await page.locator('.notebook-curve').scrollIntoViewIfNeeded();
+  await page.waitForTimeout(200);
   await page.screenshot({ path: file });
-  // the live titration curve: the canvas holds a drawn line (not blank)
+  // the live titration curve: the canvas, on screen, holds drawn lines (not blank)
   const box = await page.locator('.notebook-curve').boundingBox();
+  assert(box && box.y >= 0 && box.y + box.height <= 640, `the curve is on screen (${JSON.stringify(box)})`);
   const png = readPng(file);
   let dark = 0;
-  for (let y = Math.round(box.y) + 4; y < box.y + box.height - 4; y += 2) for (let x = Math.round(box.x) + 4; x < box.x + box.width - 4; x += 2) if (png.mean(x, y, 0)[0] < 140) dark++;
-  console.log(`     curve: ${dark} dark samples in the plot`);
-  assert(dark > 40, 'the titration curve is drawn');
+  let line = 0;
+  for (let y = Math.round(box.y) + 4; y < box.y + box.height - 4; y += 2) for (let x = Math.round(box.x) + 4; x < box.x + box.width - 4; x += 2) {
+      const c = png.mean(x, y, 0);
+      if (Math.min(...c) < 180) dark++;
+      if (c[0] > c[1] + 60) line++;
+    }
+  console.log(`     curve: ${dark} drawn samples in the plot, ${line} of them the curve's colour`);
+  assert(dark > 100 && line > 20, 'the titration curve is drawn');
   const csv = await page.evaluate(() => document.querySelector('.notebook-export-csv')?.textContent);
   assert(csv && csv.length > 0, 'CSV export offered');
 }
