@@ -170,9 +170,25 @@ export async function bothLanguagesRender({ context, url, artifacts }) {
   assert(/Step/.test(board2.content.step), 'the VR board follows the switch');
   assert((await keyLikeText(page)).length === 0, `no missing keys in English: ${await keyLikeText(page)}`);
   // free bench: the lesson picker links only shipped lessons
-  const free = (await openLab(context, url, '?lang=en&lesson=../../etc')).page;
+  const free = (await openLab(context, url, '?lang=ja&lesson=../../etc')).page;
   assert((await free.evaluate(() => window.meniscus.lesson())) === null, 'an unknown ?lesson is ignored');
+  // names on the bench follow the language: hover the phenolphthalein bottle, switch, hover again
+  const hoverName = async () => {
+    const p = await free.evaluate(() => window.meniscus.clientPoint('dropper-php', 0.03));
+    await free.mouse.move(p.x + 40, p.y + 60);
+    await free.waitForTimeout(200);
+    await free.mouse.move(p.x, p.y);
+    await free.waitForTimeout(400);
+    return free.textContent('.hud-info');
+  };
+  const nameJa = await hoverName();
   await free.click('#panel');
+  await free.selectOption('.language-select', 'en');
+  await free.waitForTimeout(300);
+  const nameEn = await hoverName();
+  console.log(`     dropper: ${nameJa} → ${nameEn}`);
+  assert(/フェノールフタレイン/.test(nameJa) && /Phenolphthalein/.test(nameEn), 'the bottle names follow the language switch');
+  await free.screenshot({ path: join(artifacts, 'free-picker-en.png') });
   const links = await free.$$eval('.lesson-picker a', (as) => as.map((a) => a.dataset.lesson));
   assert(links.length === 6, `the picker lists the six lessons (${links})`);
 }
