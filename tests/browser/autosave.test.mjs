@@ -160,18 +160,18 @@ export async function resetAsksFirst({ context, url }) {
   for (let i = 0; i < 4; i++) await page.mouse.click(hang.x, hang.y);
   const changed = await waitReport(page, (r) => r.totals.in_flight_mL < 1e-9 && r.totals.sourced_mL > 0.15, 8000);
   await page.click('#reset');
-  await page.waitForSelector('.confirm-box', { timeout: 3000 });
+  await page.waitForSelector('.confirm-box', { state: 'visible', timeout: 3000 });
   await page.click('#confirm-cancel');
   await page.waitForTimeout(300);
   const kept = await report(page);
   assert(Math.abs(kept.containers['beaker-100'].volume_mL - changed.containers['beaker-100'].volume_mL) < 0.01, 'Cancel keeps the bench as it is');
   await page.keyboard.press('Backspace');
-  await page.waitForSelector('.confirm-box', { timeout: 3000 });
+  await page.waitForSelector('.confirm-box', { state: 'visible', timeout: 3000 });
   await page.click('#confirm-ok');
   await page.waitForTimeout(400);
   const reset = await report(page);
   console.log(`     reset: 100 mL beaker ${changed.containers['beaker-100'].volume_mL.toFixed(2)} mL → ${reset.containers['beaker-100'].volume_mL.toFixed(2)} mL after confirming`);
   assert(Math.abs(reset.containers['beaker-100'].volume_mL - 30) < 1e-6, 'confirmed, the bench goes back to its start');
-  assert((await page.$('.confirm-box')) === null, 'the dialog closed');
+  assert(!(await page.isVisible('.confirm-box')), 'the dialog closed');
   assert(errors.length === 0, `no console errors: ${errors}`);
 }

@@ -12,7 +12,7 @@ import { restoreLab, snapshotLab } from '../../lab/lab-snapshot';
 import type { LabChemistry } from '../../lab/lab-chemistry';
 import type { LiquidWorld } from '../../liquid/world';
 import type { Notices } from '../faults/notice';
-import { confirmDialog } from './ConfirmDialog';
+import { ConfirmDialog } from './ConfirmDialog';
 import { type AutosaveStatus, LabAutosave, type NoticeKind } from './LabAutosave';
 
 export interface PersistableLab {
@@ -46,8 +46,9 @@ export async function installPersistence(lab: PersistableLab, o: PersistOptions)
   };
   const autosave = o.enabled ? new LabAutosave(o.store ?? new IndexedDbKV(), { bench: o.bench, snapshot: () => snapshotLab(lab.world, o.bench), restore }, (kind, detail) => notice(o, kind, detail)) : null;
   // Reset asks first (the instance's reset is what the HUD button and Backspace call)
+  const dialog = new ConfirmDialog(o.root);
   (lab as { reset(): void }).reset = () => {
-    void confirmDialog(o.root, o.t('hud.resetConfirm'), o.t('faults.confirm'), o.t('faults.cancel')).then((ok) => {
+    void dialog.ask(o.t('hud.resetConfirm'), o.t('faults.confirm'), o.t('faults.cancel')).then((ok) => {
       if (!ok) return;
       restore(initial);
       void autosave?.save();
