@@ -8,61 +8,9 @@ import { LessonStateError } from './errors';
 import { LessonPlayer, type PlayerOptions } from './LessonPlayer';
 import type { Lesson } from './load';
 import { Notebook, type NotebookEntry } from './Notebook';
+import type { KeyValueStore } from '../storage/kv';
 
-export interface KeyValueStore {
-  get(key: string): Promise<unknown>;
-  put(key: string, value: unknown): Promise<void>;
-  delete(key: string): Promise<void>;
-}
-
-export class MemoryKV implements KeyValueStore {
-  readonly data = new Map<string, unknown>();
-  async get(key: string) {
-    return structuredClone(this.data.get(key));
-  }
-  async put(key: string, value: unknown) {
-    this.data.set(key, structuredClone(value));
-  }
-  async delete(key: string) {
-    this.data.delete(key);
-  }
-}
-
-export class IndexedDbKV implements KeyValueStore {
-  private db: Promise<IDBDatabase> | null = null;
-  constructor(
-    private readonly dbName = 'meniscus',
-    private readonly idb: IDBFactory = globalThis.indexedDB,
-  ) {}
-  private open(): Promise<IDBDatabase> {
-    this.db ??= new Promise((resolve, reject) => {
-      const r = this.idb.open(this.dbName, 1);
-      r.onupgradeneeded = () => r.result.createObjectStore('kv');
-      r.onsuccess = () => resolve(r.result);
-      r.onerror = () => reject(r.error);
-    });
-    return this.db;
-  }
-  private async tx<T>(mode: IDBTransactionMode, f: (s: IDBObjectStore) => IDBRequest<T>): Promise<T> {
-    const db = await this.open();
-    return new Promise((resolve, reject) => {
-      const t = db.transaction('kv', mode);
-      const r = f(t.objectStore('kv'));
-      t.oncomplete = () => resolve(r.result);
-      t.onerror = () => reject(t.error);
-      t.onabort = () => reject(t.error);
-    });
-  }
-  get(key: string) {
-    return this.tx('readonly', (s) => s.get(key));
-  }
-  async put(key: string, value: unknown) {
-    await this.tx('readwrite', (s) => s.put(value, key));
-  }
-  async delete(key: string) {
-    await this.tx('readwrite', (s) => s.delete(key));
-  }
-}
+export { IndexedDbKV, type KeyValueStore, MemoryKV } from '../storage/kv';
 
 export interface Restored {
   player: LessonPlayer;

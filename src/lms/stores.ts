@@ -2,6 +2,8 @@
 // reload or a crash), memory headless. Statements hold no credentials (issue 7). Saved data that
 // is not a list of statements is set aside under another key with a message, never crashing.
 
+import { IndexedDbKV } from '../storage/kv';
+
 export interface StoredStatement {
   statement: { id: string; [k: string]: unknown };
   attempts: number;
@@ -36,42 +38,23 @@ export function validStored(raw: unknown): { items: StoredStatement[]; bad: numb
 }
 
 export class IndexedDbOutboxStore implements OutboxStore {
-  private db: Promise<IDBDatabase> | null = null;
+  private readonly kv: IndexedDbKV;
 
   constructor(
     /** one queue per registration, e.g. `outbox:<registration>` */
     private readonly key: string,
     private readonly onProblem: (message: string) => void = () => {},
-    private readonly idb: IDBFactory = globalThis.indexedDB,
-    private readonly dbName = 'meniscus-lms',
-  ) {}
-
-  private open(): Promise<IDBDatabase> {
-    this.db ??= new Promise((resolve, reject) => {
-      const req = this.idb.open(this.dbName, 1);
-      req.onupgradeneeded = () => req.result.createObjectStore('kv');
-      req.onsuccess = () => resolve(req.result);
-      req.onerror = () => reject(req.error);
-    });
-    return this.db;
-  }
-
-  private async tx<T>(mode: IDBTransactionMode, f: (s: IDBObjectStore) => IDBRequest<T>): Promise<T> {
-    const db = await this.open();
-    return new Promise((resolve, reject) => {
-      const t = db.transaction('kv', mode);
-      const r = f(t.objectStore('kv'));
-      t.oncomplete = () => resolve(r.result);
-      t.onerror = () => reject(t.error);
-      t.onabort = () => reject(t.error);
-    });
+    idb: IDBFactory = globalThis.indexedDB,
+    dbName = 'meniscus-lms',
+  ) {
+    this.kv = new IndexedDbKV(dbName, idb);
   }
 
   async load(): Promise<StoredStatement[]> {
-    const raw = await this.tx('readonly', (s) => s.get(this.key));
+    const raw = await this.kv.get(this.key);
     const { items, bad } = validStored(raw);
     if (bad > 0) {
-      await this.tx('readwrite', (s) => s.put(raw, `${this.key}:corrupt:${Date.now()}`));
+      await this.kv.put(`${this.key}:corrupt:${Date.now()}`, raw);
       this.onProblem(`${bad} saved statements could not be read and were set aside`);
     }
     return items;
@@ -79,7 +62,7 @@ export class IndexedDbOutboxStore implements OutboxStore {
 
   async save(items: readonly StoredStatement[]): Promise<void> {
     try {
-      await this.tx('readwrite', (s) => s.put(items, this.key));
+      await this.kv.put(this.key, items);
     } catch (e) {
       // a full quota must not stop the lab: the queue stays in memory and is retried on the next save
       this.onProblem(`could not save the statement queue: ${e instanceof Error ? e.name : String(e)}`);
