@@ -5,11 +5,10 @@
 //   3. cross-references: unique ids, ids that exist, stockroom solutions, capacities;
 //   4. the schedule: no two actions move one object at the same time.
 
-import type { z } from 'zod';
 import { beaker, type ContainerShape, cylinder, erlenmeyer, graduatedCylinder, PRESETS, type PresetName, testTube } from '../liquid/geometry/shape';
 import { Quat, tiltQuat } from '../liquid/math/quat';
 import { Vec3 } from '../liquid/math/vec3';
-import { ExperimentError, type ExperimentIssue, formatPath } from './errors';
+import { ExperimentError, type ExperimentIssue, formatPath, zodIssues } from './errors';
 import { checkStructure, parseJsonText } from './guard';
 import type { ActionBody, ActionSpec, ContainerSpec, ContentsSpec, DropperSpec, Experiment, FrameSpec, RodSpec } from './model';
 import { ACTION_KINDS, type ContainerData, type ContentsData, ExperimentFile, type ExperimentFileData, type OrientationData, type ShapeData } from './schema';
@@ -53,22 +52,6 @@ export function parseExperimentValue(value: unknown, fileName: string, opts: Par
   return normalise(result.data, fileName, opts.knownSolutions ?? DEFAULT_KNOWN_SOLUTIONS);
 }
 
-function zodIssues(err: z.ZodError): ExperimentIssue[] {
-  const out: ExperimentIssue[] = [];
-  for (const i of err.issues) {
-    if (i.code === 'unrecognized_keys') {
-      for (const k of i.keys) out.push({ path: formatPath([...i.path, k]), message: 'unknown field' });
-      continue;
-    }
-    if (i.code === 'invalid_union' && 'note' in i && i.note === 'No matching discriminator') {
-      const opts = 'options' in i && Array.isArray(i.options) ? i.options.map((o) => JSON.stringify(o)).join(', ') : '';
-      out.push({ path: formatPath(i.path), message: `expected one of ${opts}` });
-      continue;
-    }
-    out.push({ path: formatPath(i.path), message: i.message.replace(/^Invalid input: /, '') });
-  }
-  return out;
-}
 
 class Issues {
   readonly list: ExperimentIssue[] = [];

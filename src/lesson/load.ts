@@ -7,9 +7,8 @@
 //   4. cross-references: unique step/question ids, checks naming containers and droppers that
 //      exist, species and solids the chemistry knows, unknowns, answers and choices.
 
-import type { z } from 'zod';
 import { COMPONENT_IDS, SOLID_IDS, SPECIES_IDS, STOCK_IDS } from '../chem/index';
-import { ExperimentError, type Experiment, type ExperimentIssue, formatPath, parseExperimentValue } from '../experiment/index';
+import { ExperimentError, type Experiment, type ExperimentIssue, formatPath, parseExperimentValue, zodIssues } from '../experiment/index';
 import { LessonError } from './errors';
 import { checkStructure, parseJsonText } from './experimentParts';
 import { type CheckData, LessonFile, type LessonFileData, type QuestionData, type StepData, type UnknownData } from './schema';
@@ -37,7 +36,7 @@ export function parseLessonValue(value: unknown, fileName: string): Lesson {
   const structural = checkStructure(value);
   if (structural) throw new LessonError(fileName, [structural]);
   const result = LessonFile.safeParse(value);
-  if (!result.success) throw new LessonError(fileName, zodIssues(result.error));
+  if (!result.success) throw new LessonError(fileName, zodIssues(result.error, (path) => ({ path: formatPath(path.at(-1) === 'kind' ? path : [...path, 'kind']), message: 'expected "kind": "numeric" or "choice"' })));
   const d = result.data;
   const issues: ExperimentIssue[] = [];
   const add = (path: PropertyKey[], message: string) => issues.push({ path: formatPath(path), message });
@@ -170,18 +169,3 @@ function unique(ids: readonly string[], dup: (index: number, id: string) => void
   });
 }
 
-function zodIssues(err: z.ZodError): ExperimentIssue[] {
-  const out: ExperimentIssue[] = [];
-  for (const i of err.issues) {
-    if (i.code === 'unrecognized_keys') {
-      for (const k of i.keys) out.push({ path: formatPath([...i.path, k]), message: 'unknown field' });
-      continue;
-    }
-    if (i.code === 'invalid_union' && 'note' in i && i.note === 'No matching discriminator') {
-      out.push({ path: formatPath(i.path.at(-1) === 'kind' ? i.path : [...i.path, 'kind']), message: 'expected "kind": "numeric" or "choice"' });
-      continue;
-    }
-    out.push({ path: formatPath(i.path), message: i.message.replace(/^Invalid input: /, '') });
-  }
-  return out;
-}
