@@ -3,7 +3,7 @@
 // shared builder (src/lab/lab-builder.ts, the same one ExperimentRun uses): containers, the
 // rod, the sink (a drain) and its faucet (tap water). The world is the model; the app sets poses.
 
-import { buildLabBench, type LabBench } from '../lab/lab-builder';
+import { type BenchContainer, buildLabBench, type LabBench } from '../lab/lab-builder';
 import type { PrimaryPart } from '../lab/primaries';
 import { type ContainerShape, PRESETS } from '../liquid/geometry/shape';
 import { Quat } from '../liquid/math/quat';
@@ -14,16 +14,9 @@ export const PARTICLE_CAPACITY = 12000;
 /** the rod lies on the bench along +x (its axis, local +y, turned −90° about z) */
 export const ROD_REST = new Quat().setAxisAngle(new Vec3(0, 0, 1), -Math.PI / 2);
 
-export interface BenchContainerLayout {
-  id: string;
+/** A container on the app's bench: the shared builder's container plus its display name. */
+export interface BenchContainerLayout extends BenchContainer {
   name: Label;
-  shape: ContainerShape;
-  position: Vec3;
-  orientation: Quat;
-  volume_m3: number;
-  parts: readonly PrimaryPart[];
-  color: string | null;
-  gridN?: number;
 }
 
 export interface BenchDropperLayout {
