@@ -4,8 +4,7 @@
 // rod, the sink (a drain) and its faucet (tap water). The world is the model; the app sets poses.
 
 import { type BenchContainer, buildLabBench, type LabBench } from '../lab/lab-builder';
-import type { PrimaryPart } from '../lab/primaries';
-import { type ContainerShape, PRESETS } from '../liquid/geometry/shape';
+import { PRESETS } from '../liquid/geometry/shape';
 import { Quat } from '../liquid/math/quat';
 import { Vec3 } from '../liquid/math/vec3';
 import { CONTAINERS, DROPPERS, type Label, ROD, SINK } from './layout';
