@@ -2,8 +2,8 @@
 // experiment file headless and prints its report. Exit codes: 0 success, 2 invalid file or
 // arguments (message on stderr), 1 anything else.
 
-import { readFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
+import { readTextFile } from './read-text';
 import { ExperimentError, parseExperiment } from '../experiment/index';
 import { ExperimentRun } from '../lab/experiment-run';
 import type { WorldReport } from '../liquid/report';
@@ -55,13 +55,8 @@ export function main(argv: string[], out: (s: string) => void, err: (s: string) 
   try {
     const dt = positiveNumber('dt', values.dt as string | undefined, 1e-4, 0.05);
     const until = positiveNumber('until', values.until as string | undefined, 0, 3600);
-    let text: string;
-    try {
-      text = readFileSync(file, 'utf8');
-    } catch (e) {
-      err(`meniscus: cannot read ${file}: ${(e as NodeJS.ErrnoException).code ?? (e as Error).message}\n`);
-      return 2;
-    }
+    const text = readTextFile(file, err);
+    if (text === null) return 2;
     const exp = parseExperiment(text, file);
     const run = new ExperimentRun(exp, { dt });
     run.runUntil(until ?? run.untilS);

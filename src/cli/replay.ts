@@ -4,17 +4,12 @@
 // Exit codes: 0 replayed with every invariant holding and the totals matching; 1 an invariant
 // broke or the totals differ (the failure is reproduced); 2 unreadable or invalid log.
 
-import { readFileSync } from 'node:fs';
+import { readTextFile } from './read-text';
 import { parseActionLog, replay } from '../app/fuzz/replay';
 
 export function replayMain(file: string, json: boolean, out: (s: string) => void, err: (s: string) => void): number {
-  let text: string;
-  try {
-    text = readFileSync(file, 'utf8');
-  } catch (e) {
-    err(`meniscus: cannot read ${file}: ${(e as NodeJS.ErrnoException).code ?? (e as Error).message}\n`);
-    return 2;
-  }
+  const text = readTextFile(file, err);
+  if (text === null) return 2;
   let log: ReturnType<typeof parseActionLog>;
   try {
     log = parseActionLog(text);
@@ -35,13 +30,14 @@ export function replayMain(file: string, json: boolean, out: (s: string) => void
     violation: r.violation,
     browser_failure: log.failure ?? null,
     totals_match_browser: log.final ? r.mismatches.length === 0 : null,
+    bit_identical: log.final ? r.bitIdentical : null,
     mismatches: r.mismatches,
   };
   if (json) out(`${JSON.stringify(summary, null, 2)}\n`);
   else {
     out(`replayed ${file}: seed ${log.seed ?? '-'}, ${log.mode}, ${r.steps} steps (${r.world.time.toFixed(2)} s)\n`);
     out(`  totals: ${(t.inContainers * 1e6).toFixed(6)} mL in glass, ${(t.inFlight * 1e6).toFixed(6)} in flight, ${(t.spilled * 1e6).toFixed(6)} spilled, ${(t.drained * 1e6).toFixed(6)} drained, drift ${(t.drift * 1e6).toExponential(2)} mL\n`);
-    if (log.final) out(r.mismatches.length ? `  DIFFERS from the browser: ${r.mismatches.map((m) => `${m.key} ${m.browser} vs ${m.replay}`).join(', ')}\n` : '  matches the browser\'s totals bit for bit\n');
+    if (log.final) out(r.mismatches.length ? `  DIFFERS from the browser: ${r.mismatches.map((m) => `${m.key} ${m.browser} vs ${m.replay}`).join(', ')}\n` : r.bitIdentical ? '  matches the browser\'s totals bit for bit\n' : '  matches the browser\'s totals (within 1e-12 of all the liquid; not bit for bit)\n');
     out(r.violation ? `  INVARIANT BROKEN at entry ${r.violation.frame}: ${r.violation.invariant}: ${r.violation.message}\n` : '  every invariant held\n');
   }
   return r.violation || r.mismatches.length ? 1 : 0;
