@@ -5,7 +5,7 @@
 // Fails (exit 1) on a broken invariant or any console error, printing the seed and writing the
 // action log to artifacts/fuzz-<seed>-<mode>.json. At the end of each phase the log is written
 // too and replayed headless (`meniscus replay`), which must hold every invariant and give the
-// browser's totals bit for bit.
+// browser's totals (bit for bit as a rule; within 1e-12 of all the liquid, see replay.ts).
 
 import { execFileSync } from 'node:child_process';
 import { mkdirSync, writeFileSync } from 'node:fs';
@@ -94,6 +94,6 @@ async function phase(mode, ms) {
     return false;
   }
   const r = JSON.parse(out);
-  console.log(`  replayed headless: ${r.steps} steps, totals match the browser bit for bit, every invariant held`);
+  console.log(`  replayed headless: ${r.steps} steps, totals match the browser ${r.bit_identical ? 'bit for bit' : `within 1e-12 of all the liquid (not bit for bit: ${JSON.stringify(r.totals_mL)})`}, every invariant held`);
   return true;
 }

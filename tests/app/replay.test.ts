@@ -41,6 +41,7 @@ describe('action log replay', () => {
     const r = replay(log);
     expect(r.violation).toBeNull();
     expect(r.mismatches).toEqual([]);
+    expect(r.bitIdentical).toBe(true);
     expect(r.steps).toBe(w.steps);
     for (const c of w.containers) expect(r.world.container(c.id).volume).toBe(c.volume);
   });

@@ -32,13 +32,22 @@ export interface ReplayResult {
   world: LiquidWorld;
   /** the first broken invariant and the frame it broke at */
   violation: (Violation & { frame: number }) | null;
-  /** totals keys whose replayed value differs from the browser's (empty: bit-identical) */
+  /** totals keys whose replayed value differs from the browser's by more than TOTALS_TOLERANCE × (initial + sourced) */
   mismatches: { key: string; browser: number; replay: number }[];
+  /** every total equal to the browser's bit for bit */
+  bitIdentical: boolean;
 }
 
 const _p = new Vec3();
 const _v = new Vec3();
 const _q = new Quat();
+
+/**
+ * How close the replayed totals must come to the browser's, relative to all the liquid there
+ * was. Usually they are bit-identical; Node's V8 and Chromium's may round a last bit differently
+ * somewhere in thousands of steps (a 10-minute fuzz run: 4e-22 m³ in flight of 5.5e-3 m³).
+ */
+export const TOTALS_TOLERANCE = 1e-12;
 
 export function parseActionLog(text: string): ActionLogData {
   let raw: unknown;
@@ -71,10 +80,14 @@ export function replay(log: ActionLogData, opts: { check?: boolean } = {}): Repl
   });
   const mismatches: ReplayResult['mismatches'] = [];
   const t = world.totals() as Record<string, number>;
+  const scale = Math.max(1e-12, t.initial + t.sourced);
+  let bitIdentical = true;
   for (const [key, browser] of Object.entries(log.final ?? {})) {
-    if (!Object.is(t[key], browser)) mismatches.push({ key, browser, replay: t[key] });
+    if (Object.is(t[key], browser)) continue;
+    bitIdentical = false;
+    if (!(Math.abs(t[key] - browser) <= TOTALS_TOLERANCE * scale)) mismatches.push({ key, browser, replay: t[key] });
   }
-  return { frames: log.frames.length, steps: world.steps, world, violation, mismatches };
+  return { frames: log.frames.length, steps: world.steps, world, violation, mismatches, bitIdentical };
 }
 
 function apply(world: LiquidWorld, objects: string[], last: Map<number, number[]>, op: number[], f: number): void {
