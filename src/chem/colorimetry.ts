@@ -69,32 +69,8 @@ export function xyzToLinearSrgb(xyz: ArrayLike<number>, out: Float64Array | numb
   out[2] = clamp01(0.0556434 * X - 0.2040259 * Y + 1.0572252 * Z);
 }
 
-/** sRGB transfer function (linear 0..1 → encoded 0..1). */
-export function encodeSrgb(v: number): number {
-  const c = clamp01(v);
-  return c <= 0.0031308 ? 12.92 * c : 1.055 * c ** (1 / 2.4) - 0.055;
-}
-
-/** Inverse sRGB transfer function (encoded 0..1 → linear 0..1). */
-export function decodeSrgb(v: number): number {
-  const c = clamp01(v);
-  return c <= 0.04045 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4;
-}
-
-/** '#rrggbb' from linear sRGB. */
-export function linearToHex(r: number, g: number, b: number): string {
-  const h = (v: number) =>
-    Math.round(encodeSrgb(v) * 255)
-      .toString(16)
-      .padStart(2, '0');
-  return `#${h(r)}${h(g)}${h(b)}`;
-}
-
-/** Linear sRGB [r, g, b] from '#rrggbb'. */
-export function hexToLinear(hex: string): [number, number, number] {
-  const n = Number.parseInt(hex.slice(1), 16);
-  return [decodeSrgb(((n >> 16) & 255) / 255), decodeSrgb(((n >> 8) & 255) / 255), decodeSrgb((n & 255) / 255)];
-}
+// The sRGB transfer function and hex conversions are the model's one implementation.
+export { linearToSrgb as encodeSrgb, srgbToLinear as decodeSrgb, hexToLinear, linearToHex } from '../liquid/math/srgb';
 
 function clamp01(v: number): number {
   return v > 0 ? (Math.min(v , 1)) : 0;

@@ -11,7 +11,7 @@
 import { hexToLinear } from './colorimetry';
 import { SYSTEM } from './database';
 
-const SOLID_LINEAR = SYSTEM.solidColour.map(hexToLinear);
+const SOLID_LINEAR = SYSTEM.solidColour.map((hex) => hexToLinear(hex));
 
 /** Turbidity (0..1) and τ-weighted solid colour (linear) into out[0..3] = [t, r, g, b]. */
 export function turbidity(suspended_mol: ArrayLike<number>, volume_L: number, pathLength_m: number, out: Float64Array | number[]): void {
