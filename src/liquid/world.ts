@@ -94,6 +94,7 @@ export class LiquidWorld {
   readonly timer = new StepTimer(1024);
   maxSubsteps = 0;
   private readonly scratchConc: Float64Array;
+  private readonly emitConc: Float64Array;
 
   constructor(opts: WorldOptions = {}) {
     this.dt = opts.dt ?? 1 / 120;
@@ -110,6 +111,7 @@ export class LiquidWorld {
     this.sourcedTracer = new Float64Array(K);
     this.initialTracer = new Float64Array(K);
     this.scratchConc = new Float64Array(K);
+    this.emitConc = new Float64Array(K);
   }
 
   addContainer(spec: ContainerSpec): Container {
@@ -192,8 +194,14 @@ export class LiquidWorld {
    * about the world's particle volume, with tracer concentrations `conc` (per m³).
    */
   emit(position: Readonly<Vec3>, velocity: Readonly<Vec3>, volume: number, conc: ArrayLike<number>): void {
-    if (!(volume > 0) || !position.isFinite()) return;
-    const n = Math.max(1, Math.round(volume / this.particleVolume));
+    if (!(volume > 0) || !Number.isFinite(volume) || !position.isFinite() || !velocity.isFinite()) return;
+    // Concentrations the caller did not give (a short array) or gave as non-finite are 0.
+    const c = this.emitConc;
+    for (let k = 0; k < this.tracers; k++) {
+      const v = conc[k];
+      c[k] = v !== undefined && Number.isFinite(v) ? v : 0;
+    }
+    const n = Math.min(this.particles.capacity, Math.max(1, Math.round(volume / this.particleVolume)));
     const pv = volume / n;
     let emitted = 0;
     for (let i = 0; i < n; i++) {
@@ -205,12 +213,12 @@ export class LiquidWorld {
         velocity.y,
         velocity.z,
         pv,
-        conc,
+        c,
       );
       if (j >= 0) emitted += pv;
     }
     this.sourced += emitted;
-    for (let k = 0; k < this.tracers; k++) this.sourcedTracer[k] += (conc[k] ?? 0) * emitted;
+    for (let k = 0; k < this.tracers; k++) this.sourcedTracer[k] += c[k] * emitted;
   }
 
   /** Advances by a frame's wall time through the fixed-step accumulator. Returns the steps taken. */

@@ -103,6 +103,19 @@ describe('no NaN under any pose input', () => {
     expect(Math.abs(t.drift)).toBeLessThan(1e-9 * t.initial);
   });
 
+  it('a source given too few, or non-finite, tracer values emits clear liquid, never NaN', () => {
+    const w = new LiquidWorld({ tracers: 5 });
+    w.addContainer({ id: 'B', shape: preset('beaker-250'), position: new Vec3(), orientation: new Quat(), volume_m3: 50e-6 });
+    w.emit(new Vec3(0, 0.15, 0), new Vec3(), 1e-7, [0.2]);
+    w.emit(new Vec3(0, 0.15, 0), new Vec3(), 1e-7, [Number.NaN, Infinity, 1, 1, 1]);
+    w.emit(new Vec3(0, 0.15, 0), new Vec3(Number.NaN, 0, 0), 1e-7, [1, 1, 1, 1, 1]);
+    w.emit(new Vec3(0, 0.15, 0), new Vec3(), Infinity, [1, 1, 1, 1, 1]);
+    for (let i = 0; i < 60; i++) w.step();
+    expect(w.nanCount()).toBe(0);
+    expect(w.sourced).toBeCloseTo(2e-7, 18);
+    for (const v of w.tracerDrift(new Float64Array(5))) expect(Math.abs(v)).toBeLessThan(1e-18);
+  });
+
   it('an upside-down container empties over its lip', () => {
     const w = makeWorld('beaker-100', 0.6);
     w.setPose('C', new Vec3(0, 0.3, 0), tiltQuat(Math.PI, 0));
