@@ -49,7 +49,6 @@ export class Lab {
   readonly xr: XRInput;
   readonly hud: Hud;
   readonly stats = new FrameStats();
-  private faucetOn = false;
   private squirting: string | null = null;
   private last = 0;
   private readonly startedAt = performance.now();
@@ -197,13 +196,13 @@ export class Lab {
 
   /** Runs the faucet at `perSecond` particles/s into the sink (the particle-rendering bench). */
   stressFaucet(perSecond: number): void {
-    this.faucetOn = perSecond > 0;
-    this.world.setFaucet('faucet', this.faucetOn, perSecond * this.world.particleVolume);
+    this.world.setFaucet('faucet', perSecond > 0, perSecond * this.world.particleVolume);
   }
 
+  /** Turns the tap on or off, reading its state from the model (so a restored lab toggles right). */
   toggleFaucet(): void {
-    this.faucetOn = !this.faucetOn;
-    this.world.setFaucet('faucet', this.faucetOn);
+    const on = this.world.faucetStates().some((f) => f.id === 'faucet' && f.on);
+    this.world.setFaucet('faucet', !on);
   }
 
   reset(): void {

@@ -19,6 +19,7 @@ import { LessonBoard } from '../view/LessonBoard';
 import type { Lab } from './Lab';
 import { LAB_OFFSET } from './layout';
 import { shippedLessons } from './lessons';
+import { ConfirmDialog } from './persist/ConfirmDialog';
 
 /** how often the checks run, s of lab time (as the headless play-through) */
 const SAMPLE_EVERY_S = 0.25;
@@ -39,6 +40,7 @@ export class LessonSession {
   private nextEvent = 0;
   /** the script has run to its end (replay) */
   replayDone = false;
+  private dialog: ConfirmDialog | null = null;
 
   constructor(
     private readonly lab: Lab,
@@ -152,8 +154,12 @@ export class LessonSession {
   }
 
   private restart(): void {
-    if (!window.confirm(this.i18n.t('lesson.resetConfirm'))) return;
-    location.reload();
+    // Asks in the page (as the bench's Reset does), never with a blocking window.confirm.
+    this.dialog ??= new ConfirmDialog(this.side.parentElement ?? document.body);
+    const t = this.i18n.t;
+    void this.dialog.ask(t('lesson.resetConfirm'), t('faults.confirm'), t('faults.cancel')).then((ok) => {
+      if (ok) location.reload();
+    });
   }
 
   private startReplay(lesson: Lesson, player: LessonPlayer): void {
