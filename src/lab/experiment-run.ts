@@ -24,8 +24,6 @@ export interface RunOptions {
 
 /** Where the experiment's tap stands (a headless bench has one), m. */
 export const DEFAULT_FAUCET_POSITION: readonly [number, number, number] = [-0.3, 0.35, 0.2];
-/** The colour of tap water as drawn when a file gives none (kept for callers; chemistry now gives water's colour: clear). */
-export const WATER_COLOR = '#e8f1fa';
 
 const _p = new Vec3();
 const _q = new Quat();

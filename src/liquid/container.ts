@@ -103,7 +103,7 @@ export class Container {
     const inv = this.volume > 0 ? 1 / this.volume : 0;
     for (let k = 0; k < L; k++) this.cScratch[k] = k < tracers ? this.tracer[k] * inv : 0;
     this.mixing = new ContainerMixing(this.surface, spec.shape.profile, this.volume, this.cScratch, this.level, L);
-    this.stirring = new ContainerStirring(this.surface, spec.shape.profile);
+    this.stirring = new ContainerStirring(this.surface);
   }
 
   get position(): Vec3 {

@@ -52,7 +52,6 @@ export class ContainerMixing {
   injectedP = 0;
   extractedP = 0;
   private readonly grid: Heightfield;
-  private readonly profile: RadiusProfile;
   private readonly half: number;
   private readonly radiusAt: (h: number) => number;
   private readonly tmp: Float64Array;
@@ -76,7 +75,6 @@ export class ContainerMixing {
     this.cellC = new Float64Array(K);
     this.uniformC = new Float64Array(K);
     this.grid = grid;
-    this.profile = profile;
     this.half = (grid.nx * grid.cell) / 2;
     this.radiusAt = (h: number) => profile.radiusAt(h);
     this.surface = new SurfaceLattice({ nx: grid.nx, nz: grid.nz, cell: grid.cell, layers: SURFACE_LAYERS, channels: K, mask: grid.mask });
@@ -275,10 +273,6 @@ export class ContainerMixing {
   private colourOf(c: Float64Array, out: Float32Array, o: number): void {
     if (this.colourer) this.colourer.cell(c, out, o);
     else for (let k = 0; k < COLOUR_CHANNELS; k++) out[o + k] = dyeToLinear(c[k]);
-  }
-
-  get profileHeight(): number {
-    return this.profile.height;
   }
 }
 

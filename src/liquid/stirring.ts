@@ -29,6 +29,8 @@ export interface RodInContainer {
   /** where the rod crosses the free surface, local x and z, m */
   x: number;
   z: number;
+  /** the rod's radius, m */
+  radius: number;
 }
 
 export class ContainerStirring {
@@ -48,10 +50,7 @@ export class ContainerStirring {
   private fieldCells = -1;
   private fieldRadius = -1;
 
-  constructor(
-    private readonly grid: Heightfield,
-    private readonly profile: RadiusProfile,
-  ) {
+  constructor(private readonly grid: Heightfield) {
     const R = Math.max(grid.radius, 1e-3);
     this.detector = new StirDetector({ radius: R });
     this.spiral = new SpiralWaves({ radius: R });
@@ -66,6 +65,7 @@ export class ContainerStirring {
   /** The rod against this container's cavity (local frame given by the two converters). */
   static measure(rod: Rod, toLocal: (w: Readonly<Vec3>, out: Vec3) => Vec3, toLocalDir: (w: Readonly<Vec3>, out: Vec3) => Vec3, up: Readonly<Vec3>, planeOffset: number, profile: RadiusProfile, out: RodInContainer): RodInContainer {
     out.submerged = 0;
+    out.radius = rod.radius;
     toLocal(rod.kin.position, _tip);
     _w.set(0, 1, 0);
     rod.kin.orientation.rotate(_w, _axis);
@@ -92,7 +92,7 @@ export class ContainerStirring {
    * One step: detector, dip and spiral waves into grid.extra, the rod's wake, and the colour
    * swirl. `rod` is null when no rod is in the liquid. Returns the diffusion boost factor.
    */
-  step(dt: number, level: number, rod: RodInContainer | null, rodRadius: number, lattice: SurfaceLattice | null): number {
+  step(dt: number, level: number, rod: RodInContainer | null, lattice: SurfaceLattice | null): number {
     const g = this.grid;
     const R = Math.max(g.radius, 1e-3);
     const det = this.detector;
@@ -104,7 +104,7 @@ export class ContainerStirring {
       if (Number.isFinite(this.prevX)) {
         const vx = (rod.x - this.prevX) / dt;
         const vz = (rod.z - this.prevZ) / dt;
-        applyRodWake(g.w, g.mask, g.nx, g.nz, g.cell, rod.x + this.half, rod.z + this.half, vx, vz, rodRadius, dt);
+        applyRodWake(g.w, g.mask, g.nx, g.nz, g.cell, rod.x + this.half, rod.z + this.half, vx, vz, rod.radius, dt);
         g.wake();
       }
       this.prevX = rod.x;
@@ -119,7 +119,7 @@ export class ContainerStirring {
     if (!spinning && !this.active) return 1;
     this.spiral.setRadius(R);
     this.spiral.step(dt, omega, a);
-    if (inLiquid && det.stirring) this.spiral.excite(rod.x, rod.z, SPIRAL_EXCITE * Math.abs(omega), 2 * rodRadius + g.cell);
+    if (inLiquid && det.stirring) this.spiral.excite(rod.x, rod.z, SPIRAL_EXCITE * Math.abs(omega), 2 * rod.radius + g.cell);
     this.dipDepth = fillDipField(g.mask, g.nx, g.nz, g.cell, this.half, this.half, omega, a, R, this.dip);
     this.spiralField.fill(0);
     this.spiral.resampleOnto(g.mask, g.nx, g.nz, g.cell, this.half, this.half, this.spiralField);
@@ -148,9 +148,5 @@ export class ContainerStirring {
   report(): { direction: 'cw' | 'ccw' | null; omega: number; a_mm: number; dip_mm: number } {
     const d = this.detector;
     return { direction: d.direction, omega: Math.abs(d.omega), a_mm: d.a * 1e3, dip_mm: this.dipDepth * 1e3 };
-  }
-
-  get profileHeight(): number {
-    return this.profile.height;
   }
 }

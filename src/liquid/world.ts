@@ -62,7 +62,7 @@ export const MAX_FRAME_DT = 0.1;
 /** surface kick per absorbed particle: dz = KICK · (particle volume / cell area) · min(speed, 3 m/s)/(1 m/s) */
 const KICK = 0.04;
 
-const _rodScratch: RodInContainer = { submerged: 0, x: 0, z: 0 };
+const _rodScratch: RodInContainer = { submerged: 0, x: 0, z: 0, radius: 0 };
 const _hit: GlassHit = { x: 0, z: 0 };
 
 export class LiquidWorld {
@@ -251,7 +251,7 @@ export class LiquidWorld {
     this.stepParticles(dt);
     for (const c of this.containers) {
       c.updatePlane();
-      const boost = c.stirring.step(dt, c.level, this.rodFor(c), this.rodRadius, c.volume > 0 && !c.mixing.isUniform ? c.mixing.surface : null);
+      const boost = c.stirring.step(dt, c.level, this.rodFor(c), c.volume > 0 && !c.mixing.isUniform ? c.mixing.surface : null);
       c.mixing.step(dt, boost);
       c.surface.step(dt);
       maxSub = Math.max(maxSub, c.surface.lastSubsteps);
@@ -262,8 +262,7 @@ export class LiquidWorld {
     this.timer.record(this.timer.now() - t0);
   }
 
-  private readonly rodIn: RodInContainer = { submerged: 0, x: 0, z: 0 };
-  private rodRadius = 0.003;
+  private readonly rodIn: RodInContainer = { submerged: 0, x: 0, z: 0, radius: 0 };
   private readonly toLocalBound = new Map<Container, { p: (w: Readonly<Vec3>, o: Vec3) => Vec3; d: (w: Readonly<Vec3>, o: Vec3) => Vec3 }>();
 
   /** The rods dipped in container c: their displaced volume (sets c.displaced). */
@@ -289,10 +288,7 @@ export class LiquidWorld {
   private rodFor(c: Container): RodInContainer | null {
     for (const r of this.rods) {
       const m = this.measure(c, r, this.rodIn);
-      if (m.submerged > 0) {
-        this.rodRadius = r.radius;
-        return m;
-      }
+      if (m.submerged > 0) return m;
     }
     return null;
   }
