@@ -13,7 +13,8 @@
 import { readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
-import { distDir, ensureBuild, glArgs, launch, repo, requireChromium, serveDist } from './browser-env.mjs';
+import { pourAndStir, setQuality } from './bench-script.mjs';
+import { distDir, ensureBuild, glArgs, launch, requireChromium, serveDist } from './browser-env.mjs';
 
 const argv = process.argv.slice(2);
 const json = argv.includes('--json');
@@ -37,16 +38,6 @@ function jsSize() {
     if (first.has(f)) initial += gz;
   }
   return { js_gzip_kB: +(initial / 1024).toFixed(1), js_gzip_with_iwer_kB: +(all / 1024).toFixed(1) }; // the second: every chunk
-}
-
-/** Sets the quality preference in this origin's store (the app reads it at load). */
-async function setQuality(page, url, quality) {
-  await page.goto(`${url}?autosave=off`);
-  await page.waitForFunction(() => window.meniscus !== undefined);
-  await page.evaluate((q) => {
-    const k = 'meniscus.preferences';
-    localStorage.setItem(k, JSON.stringify({ ...JSON.parse(localStorage.getItem(k) ?? '{}'), quality: q }));
-  }, quality);
 }
 
 /** The most draw calls and triangles over a few frames now. */
@@ -74,41 +65,10 @@ async function run(kind, quality) {
     await page.evaluate(() => window.meniscus.ready);
     const loadToFirstFrame = Date.now() - t0;
     const renderer = await page.evaluate(() => window.meniscus.renderer());
-    const at = (id, dy) => page.evaluate(([i, h]) => window.meniscus.clientPoint(i, h), [id, dy]);
-    const model = (x, y, z) => page.evaluate(([a, b, c]) => window.meniscus.clientOf(a, b, c), [x, y, z]);
     // idle 2 s
     await page.waitForTimeout(2000);
     const idle = await page.evaluate(() => window.meniscus.stats());
-    // pour: the 250 mL beaker over the 100 mL one, tilted for 3 s, set back
-    const g = await at('beaker-250', 0.047);
-    const b = await page.evaluate(() => window.meniscus.worldPoint('beaker-100', 0));
-    const to = await model(b.x - 0.068, 0.177, b.z + 0.5);
-    await page.mouse.move(g.x, g.y);
-    await page.mouse.down();
-    await page.mouse.move(to.x, to.y, { steps: 10 });
-    for (let i = 0; i < 7; i++) {
-      await page.mouse.wheel(0, 100);
-      await page.waitForTimeout(100);
-    }
-    await drawLoad(page, load);
-    await page.waitForTimeout(2500);
-    await page.mouse.wheel(0, -2000);
-    await page.waitForTimeout(500);
-    await page.mouse.move(g.x, g.y, { steps: 5 });
-    await page.mouse.up();
-    // stir: the rod in circles inside the 250 mL beaker for 4 s
-    const rod = await at('rod', 0.125);
-    const c = await page.evaluate(() => window.meniscus.worldPoint('beaker-250', 0));
-    await page.mouse.move(rod.x, rod.y);
-    await page.mouse.down();
-    const t1 = Date.now();
-    for (let k = 0; Date.now() - t1 < 4000; k++) {
-      const a = k * 0.5;
-      const p = await model(c.x + 0.018 * Math.cos(a), 0.1, c.z + 0.5 + 0.018 * Math.sin(a));
-      await page.mouse.move(p.x, p.y);
-      await page.waitForTimeout(30);
-    }
-    await page.mouse.up();
+    await pourAndStir(page, (p) => drawLoad(p, load));
     const stats = await page.evaluate(() => window.meniscus.stats());
     const rep = await page.evaluate(() => window.meniscus.report());
     // the stream at ~5000 particles in flight: the tap at 12 000 particles/s into the sink (the most ?stress allows)
@@ -140,6 +100,8 @@ async function run(kind, quality) {
       world_step_ms_median: +rep.diagnostics.step_ms_median.toFixed(2),
       // sim+JS for a 60 Hz display (one frame = 2 steps of 1/120 s)
       sim_js_ms_at_60hz_est: +(stats.view_ms_median + 2 * rep.diagnostics.step_ms_median).toFixed(2),
+      // and for a 90 Hz headset (one frame = 4/3 steps on average): the issue 12 budget is 2 ms
+      sim_js_ms_at_90hz_est: +(stats.view_ms_median + (120 / 90) * rep.diagnostics.step_ms_median).toFixed(2),
       frame_ms_median: +stats.frame_ms_median.toFixed(1),
       frame_ms_p95: +stats.frame_ms_p95.toFixed(1),
       fps_median: +(1000 / Math.max(1, stats.frame_ms_median)).toFixed(1),
@@ -199,6 +161,6 @@ if (json) console.log(JSON.stringify(out, null, 2));
 else {
   console.log(`JS ${out.js_gzip_kB} kB gzipped (${out.js_gzip_with_iwer_kB} kB with IWER)`);
   for (const r of results) {
-    console.log(`${r.gl} (${r.quality}): ${r.renderer}\n  ${r.draw_calls} draw calls, ${r.triangles} triangles; stream JS ${r.stream_js_ms_median} ms at ${r.stream_particles} particles\n  sim+JS ${r.sim_js_ms_median} ms median, ${r.sim_js_ms_p95} ms p95 (app ${r.app_js_ms_median} ms + ${r.world_steps_per_frame_median} world steps of ${r.world_step_ms_median} ms); frame ${r.frame_ms_median} ms (${r.fps_median} fps, idle ${r.idle_fps} fps); first frame ${r.first_frame_ms} ms`);
+    console.log(`${r.gl} (${r.quality}): ${r.renderer}\n  ${r.draw_calls} draw calls, ${r.triangles} triangles; stream JS ${r.stream_js_ms_median} ms at ${r.stream_particles} particles\n  sim+JS ${r.sim_js_ms_median} ms median, ${r.sim_js_ms_p95} ms p95 (app ${r.app_js_ms_median} ms + ${r.world_steps_per_frame_median} world steps of ${r.world_step_ms_median} ms; at 90 Hz ≈ ${r.sim_js_ms_at_90hz_est} ms); frame ${r.frame_ms_median} ms (${r.fps_median} fps, idle ${r.idle_fps} fps); first frame ${r.first_frame_ms} ms`);
   }
 }

@@ -26,6 +26,8 @@ export const LUT_REBUILD_DRIFT = 1e-4;
 export const RESUSPEND_OMEGA = 1;
 /** how fast the memory of recent inflow fades (ranks which primaries get a colour-table axis), s */
 const INFLOW_MEMORY_S = 20;
+/** a change in the settling correction a view need not show (under half an 8-bit step) */
+const REVISION_DELTA = 1 / 1024;
 
 const NC = SYSTEM.nComp;
 
@@ -58,6 +60,10 @@ export class ContainerChemistry implements CellColourer {
   private bulkStale = true;
   /** displayed bulk − the LUT's bulk node (all solids suspended): the settling correction for cells */
   private readonly delta = new Float64Array(3);
+  /** what revision() last counted as a change: the table build and the settling correction */
+  private readonly seenDelta = new Float64Array(3).fill(Number.NaN);
+  private seenBuilds = -1;
+  private rev = 0;
 
   /** the liquid's temperature (null: no heat channel in the run) */
   readonly heat: ContainerHeat | null;
@@ -219,6 +225,24 @@ export class ContainerChemistry implements CellColourer {
     }
   }
 
+  /**
+   * A count that changes whenever liquid of the same tracer concentrations would show a
+   * different colour: a new table, or the settling correction moved by more than an 8-bit
+   * texel could show (1/1024). A view re-reads the cells only when this or the lattices'
+   * revision moved. Calls begin().
+   */
+  revision(): number {
+    this.begin();
+    const d = this.delta;
+    const s = this.seenDelta;
+    if (this.lutBuilds !== this.seenBuilds || !(Math.abs(d[0] - s[0]) <= REVISION_DELTA) || !(Math.abs(d[1] - s[1]) <= REVISION_DELTA) || !(Math.abs(d[2] - s[2]) <= REVISION_DELTA)) {
+      this.seenBuilds = this.lutBuilds;
+      s.set(d);
+      this.rev++;
+    }
+    return this.rev;
+  }
+
   private lutValid(): boolean {
     if (!this.lut) return false;
     const f = this.fracNow;
@@ -263,9 +287,10 @@ export class ContainerChemistry implements CellColourer {
    */
   cell(cc: Float64Array, out: Float32Array | Float64Array, o: number): void {
     const lut = this.lut;
-    const t0 = pm.exp(-Math.max(0, cc[0]));
-    const t1 = pm.exp(-Math.max(0, cc[1]));
-    const t2 = pm.exp(-Math.max(0, cc[2]));
+    // the dye's transmittance (1 exactly without dye, which most cells have: exp(−0) = 1)
+    const t0 = cc[0] > 0 ? pm.exp(-cc[0]) : 1;
+    const t1 = cc[1] > 0 ? pm.exp(-cc[1]) : 1;
+    const t2 = cc[2] > 0 ? pm.exp(-cc[2]) : 1;
     if (!lut) {
       out[o] = t0;
       out[o + 1] = t1;

@@ -26,6 +26,8 @@ export interface CellColourer {
   cell(c: Float64Array, out: Float32Array | Float64Array, o: number): void;
   /** called once before a pass over the cells (surfaceColours, planeColours) */
   begin?(): void;
+  /** a count that changes whenever a cell of the same tracers would look different (absent: never) */
+  revision?(): number;
   /** the container's mean displayed colour (linear RGB) into out[0..2] */
   mean(out: Float32Array | Float64Array | number[]): void;
 }
@@ -57,6 +59,7 @@ export class ContainerMixing {
   private readonly tmp: Float64Array;
   private readonly tmp2: Float64Array;
   private readonly cellC: Float64Array;
+  private readonly meanC: Float64Array;
   private lastActive = -1;
   private lastRadius = -1;
   private lastLevel = -1;
@@ -64,6 +67,11 @@ export class ContainerMixing {
   private uniform = false;
   private readonly uniformC: Float64Array;
   private sinceCheck = 0;
+  /** counts the changes to either lattice (see `revision`) */
+  private rev = 0;
+  /** mixedness() as of revision mixRev (a report reads it for every container, 4 times a second) */
+  private mixCache = 1;
+  private mixRev = -1;
 
   constructor(grid: Heightfield, profile: RadiusProfile, volume_m3: number, colour: ArrayLike<number>, level: number, channels = COLOUR_CHANNELS) {
     const K = Math.max(COLOUR_CHANNELS, channels | 0);
@@ -73,6 +81,7 @@ export class ContainerMixing {
     this.tmp = new Float64Array(K);
     this.tmp2 = new Float64Array(K);
     this.cellC = new Float64Array(K);
+    this.meanC = new Float64Array(K);
     this.uniformC = new Float64Array(K);
     this.grid = grid;
     this.half = (grid.nx * grid.cell) / 2;
@@ -115,6 +124,16 @@ export class ContainerMixing {
     if (mL > 0) this.surface.scaleTo(mL);
     this.uniform = true;
     for (let k = 0; k < this.channels; k++) this.uniformC[k] = colour[k] ?? 0;
+    this.rev++;
+  }
+
+  /**
+   * A count that changes whenever either lattice changes (liquid in or out, diffusion, the
+   * swirl, a new level or cross-section, a blend): while it stays the same, every cell shows the
+   * same colour it did, so a view need not re-read them and mixedness() need not be recomputed.
+   */
+  get revision(): number {
+    return this.rev;
   }
 
   /** Whether every cell holds the same mix (a container at rest, filled once, sleeps). */
@@ -129,10 +148,12 @@ export class ContainerMixing {
       this.surface.remask(g.mask);
       this.lastActive = g.activeCount;
       this.lastRadius = g.radius;
+      this.rev++;
     }
     if (Math.abs(level - this.lastLevel) > this.plane.rowHeight * 0.25) {
       this.plane.resize(level, this.radiusAt);
       this.lastLevel = level;
+      this.rev++;
     }
   }
 
@@ -156,6 +177,7 @@ export class ContainerMixing {
         }
       }
     }
+    this.rev++;
     const [ix, iz] = this.cellOf(x, z);
     const a = this.surface.inject(ix, iz, 0, mL, c);
     const b = this.plane.inject(x, Math.max(0, level - this.plane.rowHeight * 0.5), mL, c);
@@ -171,6 +193,7 @@ export class ContainerMixing {
     outAmount.fill(0);
     const mL = (volume_m3 * ML) / 2;
     if (!(mL > 0)) return;
+    this.rev++;
     const [ix, iz] = this.cellOf(x, z);
     const a = this.surface.extract(ix, iz, mL, this.tmp);
     const b = this.plane.extract(x, level, mL, this.tmp2);
@@ -185,6 +208,9 @@ export class ContainerMixing {
   /** Diffusion (faster while stirring), surface–plane coupling. */
   step(dt: number, boost: number): void {
     if (this.uniform) return;
+    // the swirl advected the surface lattice just before this (the world passes it only while not
+    // uniform), and diffusion changes it below: count the change before the check reads mixedness
+    this.rev++;
     // Now and then, see whether the mix has become even; if so, sleep until something arrives.
     if (++this.sinceCheck >= UNIFORM_CHECK_STEPS) {
       this.sinceCheck = 0;
@@ -212,6 +238,7 @@ export class ContainerMixing {
     const m = this.tmp;
     for (let k = 0; k < this.channels; k++) m[k] = this.totalQ(k) / p;
     const ff = Math.min(1, f);
+    this.rev++;
     this.surface.relaxToward(m, ff);
     this.plane.lattice.relaxToward(m, ff);
     if (ff === 1) {
@@ -238,7 +265,11 @@ export class ContainerMixing {
 
   /** 0..1: how evenly mixed the colour is, over the surface lattice and the interior plane. */
   mixedness(): number {
-    return Math.min(this.surface.mixedness(), this.plane.mixedness());
+    if (this.mixRev !== this.rev) {
+      this.mixCache = Math.min(this.surface.mixedness(), this.plane.mixedness());
+      this.mixRev = this.rev;
+    }
+    return this.mixCache;
   }
 
   /**
@@ -249,12 +280,14 @@ export class ContainerMixing {
   surfaceColours(out: Float32Array): void {
     const s = this.surface;
     const c = this.cellC;
+    const mean = this.meanC;
     this.colourer?.begin?.();
+    s.meanColour(mean); // what a cell without weight shows, worked out once for the pass
     for (let iz = 0; iz < s.nz; iz++) {
       for (let ix = 0; ix < s.nx; ix++) {
         const i = ix + s.nx * iz;
         if (!s.mask[i]) continue;
-        s.colourAt(ix, iz, c, 0);
+        s.colourAt(ix, iz, c, 0, mean);
         this.colourOf(c, out, 3 * i);
       }
     }
@@ -268,15 +301,20 @@ export class ContainerMixing {
   planeColours(out: Float32Array): void {
     const pl = this.plane;
     const c = this.cellC;
-    const rows = Math.max(1, pl.rows);
+    const rows = Math.max(1, Math.min(pl.rows, pl.maxRows));
+    const mean = this.meanC;
     this.colourer?.begin?.();
-    for (let r = 0; r < pl.maxRows; r++) {
-      const h = (Math.min(r, rows - 1) + 0.5) * pl.rowHeight;
+    pl.meanColour(mean); // what a cell without weight shows, worked out once for the pass
+    for (let r = 0; r < rows; r++) {
+      const h = (r + 0.5) * pl.rowHeight;
       for (let col = 0; col < pl.columns; col++) {
-        pl.colourAt(pl.columnOffset(col), h, c);
+        pl.colourAt(pl.columnOffset(col), h, c, mean);
         this.colourOf(c, out, 3 * (col + pl.columns * r));
       }
     }
+    // the rows above the liquid repeat the top row
+    const row = 3 * pl.columns;
+    for (let r = rows; r < pl.maxRows; r++) out.copyWithin(r * row, (rows - 1) * row, rows * row);
   }
 
   /** The container's mean displayed colour (linear RGB) into out[0..2]. */

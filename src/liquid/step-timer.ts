@@ -5,9 +5,13 @@ export class StepTimer {
   private readonly samples: Float64Array;
   private n = 0;
   private readonly clock: () => number;
+  /** the samples sorted, as of sample count sortedAt */
+  private readonly sorted: Float64Array;
+  private sortedAt = -1;
 
   constructor(size: number) {
     this.samples = new Float64Array(size);
+    this.sorted = new Float64Array(size);
     const perf = (globalThis as { performance?: { now(): number } }).performance;
     this.clock = perf ? () => perf.now() : () => Date.now();
   }
@@ -21,11 +25,16 @@ export class StepTimer {
     this.n++;
   }
 
-  /** The q-quantile (0..1) of the recorded step times, ms. Allocates (reporting only). */
+  /** The q-quantile (0..1) of the recorded step times, ms. Sorts a copy once per new sample
+   * (a report asks for two quantiles, four times a second); allocates nothing. */
   quantile(q: number): number {
     const m = Math.min(this.n, this.samples.length);
     if (m === 0) return 0;
-    const s = Array.from(this.samples.subarray(0, m)).sort((a, b) => a - b);
-    return s[Math.min(m - 1, Math.floor(q * (m - 1) + 0.5))];
+    if (this.sortedAt !== this.n) {
+      this.sorted.set(this.samples.subarray(0, m));
+      this.sorted.subarray(0, m).sort();
+      this.sortedAt = this.n;
+    }
+    return this.sorted[Math.min(m - 1, Math.floor(q * (m - 1) + 0.5))];
   }
 }

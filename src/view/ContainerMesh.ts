@@ -30,6 +30,9 @@ export function colourReferencePath(radii: ArrayLike<number>): number {
 
 /** settled precipitate layer drawn at the bottom, m */
 const SEDIMENT_H = 0.0025;
+/** the shortest time between two reads of one glass's colour lattices, ms (15 a second: a
+ * spreading colour still moves smoothly, and a read costs 0.5–2 ms of JS in a big beaker) */
+const COLOUR_REFRESH_MS = 66;
 
 export class ContainerMesh {
   readonly group = new Group();
@@ -38,6 +41,7 @@ export class ContainerMesh {
   private readonly surface: SurfaceMesh;
   private readonly colour = new Color();
   private readonly colours: LiquidColours | null;
+  private coloursReadAt = Number.NEGATIVE_INFINITY;
   private readonly sediment: Mesh<CylinderGeometry, MeshLambertMaterial>;
   private readonly refPath: number;
 
@@ -139,12 +143,19 @@ export class ContainerMesh {
     else m.color.copy(this.colour).multiplyScalar(0.72);
   }
 
-  /** Re-read the colour lattices (callers spread this over frames: colours change slowly). */
-  refreshColours(): void {
-    if (!this.colours || this.container.volume <= EMPTY_GLASS_M3) return;
-    this.colours.update();
+  /**
+   * Re-reads the colour lattices if they (or the colourer) changed, at most every
+   * COLOUR_REFRESH_MS of `now` (performance.now(), ms; omitted: now, whatever the last read).
+   * Returns whether it read them: callers give one container per frame a read, round-robin.
+   */
+  refreshColours(now = Number.POSITIVE_INFINITY): boolean {
+    if (!this.colours || this.container.volume <= EMPTY_GLASS_M3) return false;
+    if (now - this.coloursReadAt < COLOUR_REFRESH_MS) return false;
+    if (!this.colours.update()) return false;
+    if (Number.isFinite(now)) this.coloursReadAt = now;
     const pl = this.container.mixing!.plane;
     (this.body.material.uniforms.uPlaneMap.value as Vector4).set(pl.radius, pl.rowHeight, pl.maxRows, pl.rows);
+    return true;
   }
 
   setHighlight(on: boolean): void {

@@ -196,6 +196,28 @@ export class LabView {
     return m;
   }
 
+  /** Reads one container's colour lattices this frame: the next after the last one read,
+   * round-robin, that changed and was not read in the last 50 ms (ContainerMesh.refreshColours). */
+  private refreshOneColour(now: number): void {
+    let i = 0;
+    for (const m of this.containers.values()) {
+      if (i > this.colourTurn && m.refreshColours(now)) {
+        this.colourTurn = i;
+        return;
+      }
+      i++;
+    }
+    i = 0;
+    for (const m of this.containers.values()) {
+      if (i > this.colourTurn) break;
+      if (m.refreshColours(now)) {
+        this.colourTurn = i;
+        return;
+      }
+      i++;
+    }
+  }
+
   /** Draws the film on the outside of glass `id` and its hanging drops (issue 17), in the glass's group. */
   addFilm(id: string, film: FilmView, side: 'outer' | 'inner' = 'outer'): FilmMesh | null {
     const m = this.containers.get(id);
@@ -259,14 +281,9 @@ export class LabView {
   sync(particles: ParticlesView): void {
     for (const m of this.containers.values()) m.sync();
     for (const d of this.volumetric.values()) d.sync();
-    // one container's colour lattices per frame, round-robin
-    if (this.containers.size) {
-      this.colourTurn = (this.colourTurn + 1) % this.containers.size;
-      let i = 0;
-      for (const m of this.containers.values()) if (i++ === this.colourTurn) m.refreshColours();
-    }
-    this.renderer.getDrawingBufferSize(_size);
     const now = performance.now();
+    this.refreshOneColour(now);
+    this.renderer.getDrawingBufferSize(_size);
     const dt = this.lastSync < 0 ? 1 / 60 : Math.min(0.1, (now - this.lastSync) / 1000);
     this.lastSync = now;
     if (this.instanced) this.instanced.sync(particles);

@@ -2,7 +2,8 @@
 // per surface cell, fetched per vertex) and the interior plane (columns × rows, sampled by
 // the liquid body's fragment shader at each side-face point's height and horizontal offset).
 // The model carries dye optical densities; texels hold their transmittance (linear RGB, 8 bit).
-// Colours change slowly, so callers refresh one container per frame, round-robin.
+// Colours change slowly, so callers refresh one container per frame, round-robin, and a
+// container whose lattices and colourer have not changed since its last read is skipped.
 
 import { DataTexture, LinearFilter, NearestFilter, RGBAFormat, UnsignedByteType } from 'three';
 import { dyeToLinear } from '../liquid/dye';
@@ -31,6 +32,9 @@ export interface MixingView {
   surfaceColours?(out: Float32Array): void;
   planeColours?(out: Float32Array): void;
   meanDisplayColour?(out: number[]): void;
+  /** changes whenever a lattice changes (absent: re-read every time) */
+  readonly revision?: number;
+  readonly colourer?: { revision?(): number } | null;
 }
 
 const _c = [0, 0, 0, 0, 0, 0, 0, 0];
@@ -52,6 +56,9 @@ export class LiquidColours {
   private readonly p: Uint8Array;
   private readonly sf: Float32Array;
   private readonly pf: Float32Array;
+  /** the lattices' and the colourer's revisions when the textures were last filled */
+  private seenLattice = Number.NaN;
+  private seenColourer = Number.NaN;
 
   constructor(readonly mixing: MixingView) {
     const { nx, nz } = mixing.surface;
@@ -67,8 +74,15 @@ export class LiquidColours {
     this.update();
   }
 
-  update(): void {
+  /** Re-reads the cells into the textures; false (and nothing done) when neither the lattices nor
+   * the colourer changed since the last read, so a still, even glass costs nothing. */
+  update(): boolean {
     const m = this.mixing;
+    const lattice = m.revision ?? Number.NaN;
+    const colourer = m.colourer?.revision?.() ?? 0;
+    if (lattice === this.seenLattice && colourer === this.seenColourer) return false;
+    this.seenLattice = lattice;
+    this.seenColourer = colourer;
     if (m.surfaceColours && m.planeColours) {
       // the model's own display colours (its colourer: the dye, or chemistry when present)
       m.surfaceColours(this.sf);
@@ -77,7 +91,7 @@ export class LiquidColours {
       toBytes(this.pf, this.p);
       this.surfaceTex.needsUpdate = true;
       this.planeTex.needsUpdate = true;
-      return;
+      return true;
     }
     const sl = this.mixing.surface;
     const s = this.s;
@@ -106,6 +120,7 @@ export class LiquidColours {
       }
     }
     this.planeTex.needsUpdate = true;
+    return true;
   }
 
   dispose(): void {

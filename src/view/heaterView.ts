@@ -1,11 +1,12 @@
 // The hot plates' heaters drawn (issue 16; the model is src/lab/hotplate.ts): on each plate's top
 // a heating disc that glows from dull to bright red as the top heats (its opacity and colour
-// follow the top's temperature, so a plate switched off stays visibly hot while it cools), a
-// power lamp on the front (red while on), and a small display beside the knob with the setting
-// ("OFF" or "200 °C") and a flashing "HOT" while the top is above PLATE_HOT_C. Read-only: the
+// follow the top's temperature, so a plate switched off stays visibly hot while it cools; not
+// drawn while the top is at room temperature), and a small display beside the knob with a power
+// lamp (red while on), the setting ("OFF" or "200 °C") and a flashing "HOT" while the top is above
+// PLATE_HOT_C. Two draws a plate while it is hot, one while it is cold. Read-only: the
 // view never writes the model. Units: model metres (this group lives in LabView.lab).
 
-import { BoxGeometry, CanvasTexture, CircleGeometry, Group, Mesh, MeshBasicMaterial, PlaneGeometry, SRGBColorSpace } from 'three';
+import { CanvasTexture, CircleGeometry, Group, Mesh, MeshBasicMaterial, PlaneGeometry, SRGBColorSpace } from 'three';
 import { PLATE_HOT_C } from '../lab/hotplate';
 
 /** What the view reads of the model: each plate's heater. */
@@ -15,7 +16,6 @@ export interface HeatersSource {
 
 interface PlateParts {
   disc: Mesh<CircleGeometry, MeshBasicMaterial>;
-  lamp: Mesh<BoxGeometry, MeshBasicMaterial>;
   ctx: CanvasRenderingContext2D;
   tex: CanvasTexture;
   shown: string;
@@ -38,8 +38,6 @@ export class HeaterView {
       disc.rotation.x = -Math.PI / 2;
       disc.position.y = 0.0004;
       disc.renderOrder = 2;
-      const lamp = new Mesh(new BoxGeometry(0.006, 0.003, 0.002), new MeshBasicMaterial({ color: 0x331111 }));
-      lamp.position.set(-p.halfWidth * 0.55, -0.003, p.halfWidth + 0.002);
       const canvas = document.createElement('canvas');
       canvas.width = 128;
       canvas.height = 48;
@@ -47,9 +45,9 @@ export class HeaterView {
       tex.colorSpace = SRGBColorSpace;
       const label = new Mesh(new PlaneGeometry(0.04, 0.015), new MeshBasicMaterial({ map: tex, transparent: true }));
       label.position.set(-p.halfWidth * 0.05, -0.003, p.halfWidth + 0.0021);
-      g.add(disc, lamp, label);
+      g.add(disc, label);
       this.group.add(g);
-      this.parts.set(id, { disc, lamp, ctx: canvas.getContext('2d')!, tex, shown: '' });
+      this.parts.set(id, { disc, ctx: canvas.getContext('2d')!, tex, shown: '' });
     }
     this.sync(0);
   }
@@ -61,9 +59,9 @@ export class HeaterView {
       if (!parts) continue;
       const heat = Math.max(0, Math.min(1, (p.surface_C - 25) / (GLOW_FULL_C - 25)));
       parts.disc.material.opacity = 0.85 * Math.sqrt(heat);
+      parts.disc.visible = heat > 0;
       // dull red to orange as it heats
       parts.disc.material.color.setRGB(0.6 + 0.4 * heat, 0.08 + 0.3 * heat * heat, 0.02);
-      parts.lamp.material.color.setHex(p.set_C !== null ? 0xff2a10 : 0x331111);
       const hot = p.surface_C > PLATE_HOT_C;
       const text = `${p.set_C === null ? 'OFF' : `${Math.round(p.set_C)} °C`}|${hot && Math.floor(t_s * 2) % 2 === 0 ? 'HOT' : ''}`;
       if (text === parts.shown) continue;
@@ -72,13 +70,16 @@ export class HeaterView {
       const c = parts.ctx;
       c.fillStyle = '#111';
       c.fillRect(0, 0, 128, 48);
+      // the power lamp: red while on
+      c.fillStyle = p.set_C !== null ? '#ff2a10' : '#331111';
+      c.fillRect(4, 16, 14, 16);
       c.fillStyle = p.set_C === null ? '#8a8a8a' : '#ff6a3a';
-      c.font = 'bold 22px sans-serif';
+      c.font = 'bold 20px sans-serif';
       c.textBaseline = 'middle';
-      c.fillText(setting, 6, 24);
+      c.fillText(setting, 24, 24, 60);
       if (warn) {
         c.fillStyle = '#ffcc00';
-        c.fillText(warn, 80, 24);
+        c.fillText(warn, 86, 24, 40);
       }
       parts.tex.needsUpdate = true;
     }

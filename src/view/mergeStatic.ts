@@ -2,7 +2,7 @@
 // (and a pick id, if any) become one mesh, their local transforms baked into one geometry.
 // Used once at build time on props whose parts never move relative to each other.
 
-import { type BufferGeometry, type Group, type Material, Mesh } from 'three';
+import { BufferAttribute, type BufferGeometry, Color, type Group, type Material, Mesh } from 'three';
 import { mergeGeometries } from 'three/examples/jsm/utils/BufferGeometryUtils.js';
 
 /** Merges `group`'s mesh children by (material, pickId); children for which `keep` is true stay as they are. */
@@ -40,4 +40,18 @@ export function mergeChildrenByMaterial(group: Group, keep: (m: Mesh) => boolean
     }
     group.add(one);
   }
+}
+
+const _c = new Color();
+
+/** `geo` with every vertex coloured `colour` (a hex number is sRGB; three's vertex colours are
+ * stored linear, as a Color holds them): parts of one vertex-coloured material merge into one draw. */
+export function painted<T extends BufferGeometry>(geo: T, colour: number | Color): T {
+  if (typeof colour === 'number') _c.set(colour);
+  else _c.copy(colour);
+  const n = geo.getAttribute('position').count;
+  const rgb = new Float32Array(n * 3);
+  for (let i = 0; i < n; i++) rgb.set([_c.r, _c.g, _c.b], i * 3);
+  geo.setAttribute('color', new BufferAttribute(rgb, 3));
+  return geo;
 }

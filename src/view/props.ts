@@ -3,7 +3,6 @@
 
 import {
   BoxGeometry,
-  BufferAttribute,
   type BufferGeometry,
   CanvasTexture,
   Color,
@@ -19,7 +18,7 @@ import {
 } from 'three';
 import { TAP_ID } from '../lab/dispensers';
 import { glassMaterial } from './materials';
-import { mergeChildrenByMaterial } from './mergeStatic';
+import { mergeChildrenByMaterial, painted } from './mergeStatic';
 
 export interface BenchDims {
   minX: number;
@@ -157,67 +156,82 @@ export function label(text: string, sub: string, w = 256, h = 128, dot: string |
 export function relabel(bottle: Object3D, text: string, sub: string): void {
   bottle.traverse((o) => {
     if (!o.userData.label) return;
-    const mat = (o as Mesh<PlaneGeometry, MeshBasicMaterial>).material;
+    const mat = (o as Mesh<BufferGeometry, MeshLambertMaterial>).material;
     mat.map?.dispose();
     mat.map = label(text, sub, 256, 128, (o.userData.dot as string | undefined) ?? null);
     mat.needsUpdate = true;
   });
 }
 
-/** `geo` with every vertex coloured `hex` (sRGB; stored linear, as three's vertex colours are). */
-function painted<T extends BufferGeometry>(geo: T, hex: number): T {
-  const c = new Color(hex);
-  const n = geo.getAttribute('position').count;
-  const rgb = new Float32Array(n * 3);
-  for (let i = 0; i < n; i++) rgb.set([c.r, c.g, c.b], i * 3);
-  geo.setAttribute('color', new BufferAttribute(rgb, 3));
-  return geo;
-}
-
-/** the amber glass and the black rubber of every dropper bottle, told apart by vertex colour */
-let bottleMaterial: MeshLambertMaterial | null = null;
-
 /** An amber dropper bottle with a rubber bulb, its label carrying the reagent's colour swatch;
- * origin at the base centre. Two draws: the bottle with its bulb (vertex-coloured), the label. */
+ * origin at the base centre. One draw: glass, bulb and label are one mesh (onLabel). */
 export function dropperBottle(id: string, name: string, sub: string, rgb: readonly number[]): Group {
   const g = new Group();
-  bottleMaterial ??= new MeshLambertMaterial({ vertexColors: true });
-  const body = new Mesh(painted(new CylinderGeometry(0.017, 0.017, 0.055, 20), 0x6b3a12), bottleMaterial);
+  const hex = `#${[0, 1, 2].map((i) => Math.round(Math.min(1, rgb[i]) ** (1 / 2.2) * 255).toString(16).padStart(2, '0')).join('')}`;
+  const mat = new MeshLambertMaterial({ vertexColors: true, map: label(name, sub, 256, 128, hex) });
+  const body = new Mesh(onLabel(new CylinderGeometry(0.017, 0.017, 0.055, 20), 0x6b3a12), mat);
   body.position.y = 0.0275;
-  const neck = new Mesh(painted(new CylinderGeometry(0.008, 0.012, 0.012, 16), 0x6b3a12), bottleMaterial);
+  const neck = new Mesh(onLabel(new CylinderGeometry(0.008, 0.012, 0.012, 16), 0x6b3a12), mat);
   neck.position.y = 0.061;
-  const cap = new Mesh(painted(new CylinderGeometry(0.009, 0.009, 0.012, 16), 0x1e1e1e), bottleMaterial);
+  const cap = new Mesh(onLabel(new CylinderGeometry(0.009, 0.009, 0.012, 16), 0x1e1e1e), mat);
   cap.position.y = 0.073;
-  const bulb = new Mesh(painted(new SphereGeometry(0.008, 12, 8), 0x1e1e1e), bottleMaterial);
+  const bulb = new Mesh(onLabel(new SphereGeometry(0.008, 12, 8), 0x1e1e1e), mat);
   bulb.scale.y = 1.6;
   bulb.position.y = 0.088;
-  const hex = `#${[0, 1, 2].map((i) => Math.round(Math.min(1, rgb[i]) ** (1 / 2.2) * 255).toString(16).padStart(2, '0')).join('')}`;
-  const tag = new Mesh(new PlaneGeometry(0.032, 0.022), new MeshBasicMaterial({ map: label(name, sub, 256, 128, hex) }));
+  const tag = new Mesh(painted(new PlaneGeometry(0.032, 0.022), 0xffffff), mat);
   tag.position.set(0, 0.03, 0.0172);
-  tag.userData.label = true;
-  tag.userData.dot = hex;
   for (const m of [body, neck, cap, bulb, tag]) m.userData.pickId = id;
   g.add(body, neck, cap, bulb, tag);
-  mergeChildrenByMaterial(g); // glass, neck, cap and bulb: one draw
+  mergeChildrenByMaterial(g);
+  markLabel(g, hex);
   return g;
 }
 
-/** A squeezable polyethylene wash bottle with a bent nozzle toward local +x. */
+/** A squeezable polyethylene wash bottle with a bent nozzle toward local +x. Two draws: the
+ * translucent body, and the cap, nozzle and label as one mesh (onLabel). */
 export function washBottle(id: string, name: string, sub: string): Group {
   const g = new Group();
   const pe = new MeshLambertMaterial({ color: 0xe8f0f4, transparent: true, opacity: 0.85 });
   const body = new Mesh(new CylinderGeometry(0.03, 0.032, 0.14, 20), pe);
   body.position.y = 0.07;
-  const cap = new Mesh(new CylinderGeometry(0.014, 0.016, 0.018, 16), new MeshLambertMaterial({ color: 0x2266cc }));
+  const mat = new MeshLambertMaterial({ vertexColors: true, map: label(name, sub) });
+  const cap = new Mesh(onLabel(new CylinderGeometry(0.014, 0.016, 0.018, 16), 0x2266cc), mat);
   cap.position.y = 0.149;
-  const tube = new Mesh(new CylinderGeometry(0.0025, 0.0025, 0.07, 8), new MeshLambertMaterial({ color: 0xdddddd }));
+  const tube = new Mesh(onLabel(new CylinderGeometry(0.0025, 0.0025, 0.07, 8), 0xdddddd), mat);
   tube.rotation.z = -Math.PI / 3;
   tube.position.set(0.03, 0.175, 0);
-  const tag = new Mesh(new PlaneGeometry(0.045, 0.03), new MeshBasicMaterial({ map: label(name, sub) }));
+  const tag = new Mesh(painted(new PlaneGeometry(0.045, 0.03), 0xffffff), mat);
   tag.position.set(0, 0.07, 0.0322);
-  tag.userData.label = true;
   for (const m of [body, cap, tube, tag]) m.userData.pickId = id;
   g.add(body, cap, tube, tag);
+  mergeChildrenByMaterial(g);
+  markLabel(g, null);
   return g;
+}
+
+/** the label's plain ground: its colour, and where a part that is not the label reads it (a texel
+ * inside the border, above the text; v from the bottom, as a CanvasTexture is flipped) */
+const LABEL_GROUND = new Color('#f7f3e8');
+const GROUND_U = 10.5 / 256;
+const GROUND_V = 1 - 10.5 / 128;
+
+/** A part drawn with its label's material: every vertex reads the label's plain ground and is
+ * coloured so that ground × colour = `hex`, so the part and its label are one mesh, one draw. */
+function onLabel<T extends BufferGeometry>(geo: T, hex: number): T {
+  const c = new Color(hex);
+  painted(geo, c.setRGB(c.r / LABEL_GROUND.r, c.g / LABEL_GROUND.g, c.b / LABEL_GROUND.b));
+  const uv = geo.getAttribute('uv');
+  for (let i = 0; i < uv.count; i++) uv.setXY(i, GROUND_U, GROUND_V);
+  return geo;
+}
+
+/** Marks the mesh that carries the label (relabel redraws its texture). */
+function markLabel(g: Group, dot: string | null): void {
+  for (const o of g.children) {
+    const mat = (o as Mesh).material as MeshLambertMaterial | undefined;
+    if (!mat?.map) continue;
+    o.userData.label = true;
+    o.userData.dot = dot;
+  }
 }
 

@@ -5,7 +5,9 @@
 // are hard to hit), scaled as ice melts. The hot plate: a grey slab with a white ceramic top and a
 // knob on its front, its origin the centre of its top. Model coordinates, m.
 
-import { BoxGeometry, CapsuleGeometry, Color, CylinderGeometry, DodecahedronGeometry, Group, IcosahedronGeometry, Mesh, MeshBasicMaterial, MeshStandardMaterial, type Object3D } from 'three';
+import { BoxGeometry, type BufferGeometry, CapsuleGeometry, Color, CylinderGeometry, DodecahedronGeometry, Group, IcosahedronGeometry, Mesh, MeshBasicMaterial, MeshStandardMaterial, type Object3D } from 'three';
+import { mergeGeometries } from 'three/examples/jsm/utils/BufferGeometryUtils.js';
+import { mergeChildrenByMaterial, painted } from './mergeStatic';
 import { capsuleAspect, type SolidKind } from '../liquid/solids/kinds';
 
 /** The body's object at its starting size (m); setSolidSize scales it as it shrinks. */
@@ -23,14 +25,10 @@ export function solidMesh(id: string, kind: SolidKind, size: number): Group {
   } else {
     const r = (capsuleAspect(kind) * size) / 2;
     const iron = kind === 'iron';
-    m = new Mesh(new CapsuleGeometry(r, size - 2 * r, 4, 12), new MeshStandardMaterial(iron ? { color: IRON.getHex(), roughness: 0.5, metalness: 0.75 } : { color: 0xfafafa, roughness: 0.35 }));
-    if (iron) {
-      // the nail's head: a flat disc at its +x end
-      const head = new Mesh(new CylinderGeometry(2.2 * r, 2.2 * r, 0.6 * r, 16), m.material);
-      head.position.y = size / 2 - 0.3 * r;
-      head.userData.pickId = id;
-      m.add(head);
-    }
+    let geo: BufferGeometry = new CapsuleGeometry(r, size - 2 * r, 4, 12);
+    // the nail's head: a flat disc at its +x end, in the same geometry (one draw)
+    if (iron) geo = mergeGeometries([geo.toNonIndexed(), new CylinderGeometry(2.2 * r, 2.2 * r, 0.6 * r, 16).translate(0, size / 2 - 0.3 * r, 0).toNonIndexed()]) ?? geo;
+    m = new Mesh(geo, new MeshStandardMaterial(iron ? { color: IRON.getHex(), roughness: 0.5, metalness: 0.75 } : { color: 0xfafafa, roughness: 0.35 }));
     // the capsule's axis is the body's local x
     m.rotation.z = Math.PI / 2;
   }
@@ -85,13 +83,16 @@ export function hotplateMesh(id: string, halfWidth: number, thickness: number): 
   const g = new Group();
   g.name = id;
   const w = 2 * halfWidth;
-  const body = new Mesh(new BoxGeometry(w, thickness, w), new MeshStandardMaterial({ color: 0x5b6066, roughness: 0.6 }));
+  // grey case, ceramic top and black knob told apart by vertex colour: one draw
+  const mat = new MeshStandardMaterial({ vertexColors: true, roughness: 0.7 });
+  const body = new Mesh(painted(new BoxGeometry(w, thickness, w), 0x5b6066), mat);
   body.position.y = -thickness / 2;
-  const top = new Mesh(new BoxGeometry(w * 0.92, 0.0015, w * 0.92), new MeshStandardMaterial({ color: 0xe9e7e2, roughness: 0.9 }));
+  const top = new Mesh(painted(new BoxGeometry(w * 0.92, 0.0015, w * 0.92), 0xe9e7e2), mat);
   top.position.y = -0.0006;
-  const knob = new Mesh(new CylinderGeometry(0.008, 0.008, 0.008, 16), new MeshStandardMaterial({ color: 0x222222, roughness: 0.5 }));
+  const knob = new Mesh(painted(new CylinderGeometry(0.008, 0.008, 0.008, 16), 0x222222), mat);
   knob.rotation.x = Math.PI / 2;
   knob.position.set(halfWidth * 0.5, -thickness / 2, halfWidth + 0.004);
   g.add(body, top, knob);
+  mergeChildrenByMaterial(g);
   return g;
 }

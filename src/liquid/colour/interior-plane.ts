@@ -124,7 +124,7 @@ export class InteriorPlane {
 
   /** What the side face shows at horizontal offset offset_m from the axis and height height_m:
    * the colour bilinear between cell centres, over open cells only. */
-  colourAt(offset_m: number, height_m: number, out: Float64Array | number[]): void {
+  colourAt(offset_m: number, height_m: number, out: Float64Array | number[], mean: ArrayLike<number> | null = null): void {
     const K = this.channels;
     const fx = Math.min(this.columns - 1, Math.max(0, (finite0(offset_m) + this.radius) / this.cellWidth - 0.5));
     const fy = Math.min(this.rows - 1, Math.max(0, finite0(height_m) / this.rowHeight - 0.5));
@@ -136,23 +136,23 @@ export class InteriorPlane {
     const ty = fy - y0;
     for (let k = 0; k < K; k++) out[k] = 0;
     const wsum =
-      this.addCell(x0, y0, (1 - tx) * (1 - ty), out) +
-      this.addCell(x1, y0, tx * (1 - ty), out) +
-      this.addCell(x0, y1, (1 - tx) * ty, out) +
-      this.addCell(x1, y1, tx * ty, out);
+      this.addCell(x0, y0, (1 - tx) * (1 - ty), out, mean) +
+      this.addCell(x1, y0, tx * (1 - ty), out, mean) +
+      this.addCell(x0, y1, (1 - tx) * ty, out, mean) +
+      this.addCell(x1, y1, tx * ty, out, mean);
     if (wsum > 0) {
       for (let k = 0; k < K; k++) out[k] /= wsum;
       return;
     }
     // off the glass: the nearest open cell
-    this.lattice.colourAt(Math.round(fx), Math.round(fy), out);
+    this.lattice.colourAt(Math.round(fx), Math.round(fy), out, 0, mean);
   }
 
   /** adds w·(colour of open cell (ix, iy)) to out; returns the weight used */
-  private addCell(ix: number, iy: number, w: number, out: Float64Array | number[]): number {
+  private addCell(ix: number, iy: number, w: number, out: Float64Array | number[], mean: ArrayLike<number> | null): number {
     if (!(w > 0) || !this.lattice.mask[ix + this.columns * iy]) return 0;
     const tmp = this.scratch;
-    this.lattice.colourAt(ix, iy, tmp);
+    this.lattice.colourAt(ix, iy, tmp, 0, mean);
     for (let k = 0; k < this.channels; k++) out[k] += w * tmp[k];
     return w;
   }

@@ -417,19 +417,17 @@ export class SurfaceLattice {
   }
 
   /** Colour C = Q/P of one cell (top layer by default) into out; a cell with no weight shows
-   * the mean colour. Clamped to the range of colours that have entered. */
-  colourAt(ix: number, iz: number, out: Float64Array | number[], layer = 0): void {
+   * the mean colour (`mean`, when a pass over many cells has worked it out once with
+   * meanColour; else worked out here). Clamped to the range of colours that have entered. */
+  colourAt(ix: number, iz: number, out: Float64Array | number[], layer = 0, mean: ArrayLike<number> | null = null): void {
     const i = this.resolve(ix, iz);
-    if (i < 0) {
-      this.meanColour(out);
+    const j = i < 0 ? -1 : i + this.n2 * clampLayer(layer, this.layers);
+    if (j < 0 || !(this.p[j] > 1e-300)) {
+      if (mean) for (let k = 0; k < this.channels; k++) out[k] = mean[k];
+      else this.meanColour(out);
       return;
     }
-    const j = i + this.n2 * clampLayer(layer, this.layers);
     const pj = this.p[j];
-    if (!(pj > 1e-300)) {
-      this.meanColour(out);
-      return;
-    }
     for (let k = 0; k < this.channels; k++) out[k] = this.clampToPalette(k, this.q[k * this.n3 + j] / pj);
   }
 
