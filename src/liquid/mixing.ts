@@ -274,38 +274,39 @@ export class ContainerMixing {
 
   /**
    * The colour shown by the surface lattice's top layer, linear RGB, 3 floats per cell
-   * (out[3·i + k], i = ix + nx·iz, length ≥ 3·nx·nz): the colourer's colour of each active cell;
-   * inactive cells are left as they are. Allocates nothing.
+   * (out[3·i + k], i = ix + nx·iz, length ≥ 3·nx·nz): the colourer's colour of each active cell
+   * i in [from, to) (all of them by default; a view may read a pass in parts over several
+   * frames); inactive cells are left as they are. Allocates nothing.
    */
-  surfaceColours(out: Float32Array): void {
+  surfaceColours(out: Float32Array, from = 0, to = this.surface.nx * this.surface.nz): void {
     const s = this.surface;
     const c = this.cellC;
     const mean = this.meanC;
+    const nx = s.nx;
     this.colourer?.begin?.();
-    s.meanColour(mean); // what a cell without weight shows, worked out once for the pass
-    for (let iz = 0; iz < s.nz; iz++) {
-      for (let ix = 0; ix < s.nx; ix++) {
-        const i = ix + s.nx * iz;
-        if (!s.mask[i]) continue;
-        s.colourAt(ix, iz, c, 0, mean);
-        this.colourOf(c, out, 3 * i);
-      }
+    s.meanColour(mean); // what a cell without weight shows, worked out once for the call
+    for (let i = Math.max(0, from), e = Math.min(to, nx * s.nz); i < e; i++) {
+      if (!s.mask[i]) continue;
+      s.colourAt(i % nx, (i / nx) | 0, c, 0, mean);
+      this.colourOf(c, out, 3 * i);
     }
   }
 
   /**
    * The colour shown by the interior plane, linear RGB, 3 floats per cell (out[3·(col + columns·row) + k],
-   * length ≥ 3·columns·maxRows); rows above the liquid repeat the top row, cells outside the glass
-   * show their nearest open cell. Allocates nothing.
+   * length ≥ 3·columns·maxRows), for rows in [from, to) (all by default; a view may read a pass
+   * in parts, in order); rows above the liquid repeat the top row, cells outside the glass show
+   * their nearest open cell. Allocates nothing.
    */
-  planeColours(out: Float32Array): void {
+  planeColours(out: Float32Array, from = 0, to = this.plane.maxRows): void {
     const pl = this.plane;
     const c = this.cellC;
     const rows = Math.max(1, Math.min(pl.rows, pl.maxRows));
     const mean = this.meanC;
+    const end = Math.min(to, pl.maxRows);
     this.colourer?.begin?.();
-    pl.meanColour(mean); // what a cell without weight shows, worked out once for the pass
-    for (let r = 0; r < rows; r++) {
+    pl.meanColour(mean); // what a cell without weight shows, worked out once for the call
+    for (let r = Math.max(0, from); r < Math.min(rows, end); r++) {
       const h = (r + 0.5) * pl.rowHeight;
       for (let col = 0; col < pl.columns; col++) {
         pl.colourAt(pl.columnOffset(col), h, c, mean);
@@ -314,7 +315,7 @@ export class ContainerMixing {
     }
     // the rows above the liquid repeat the top row
     const row = 3 * pl.columns;
-    for (let r = rows; r < pl.maxRows; r++) out.copyWithin(r * row, (rows - 1) * row, rows * row);
+    for (let r = Math.max(rows, from); r < end; r++) out.copyWithin(r * row, (rows - 1) * row, rows * row);
   }
 
   /** The container's mean displayed colour (linear RGB) into out[0..2]. */

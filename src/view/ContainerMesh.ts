@@ -143,19 +143,36 @@ export class ContainerMesh {
     else m.color.copy(this.colour).multiplyScalar(0.72);
   }
 
+  /** Re-reads every colour cell now, if the lattices or the colourer changed (a new glass). */
+  refreshColours(): void {
+    if (!this.colours || this.container.volume <= EMPTY_GLASS_M3) return;
+    if (this.colours.update()) this.setPlaneMap();
+  }
+
+  /** Whether a pass over this glass's colour cells is under way (readColours goes on with it). */
+  get readingColours(): boolean {
+    return this.colours?.reading ?? false;
+  }
+
   /**
-   * Re-reads the colour lattices if they (or the colourer) changed, at most every
-   * COLOUR_REFRESH_MS of `now` (performance.now(), ms; omitted: now, whatever the last read).
-   * Returns whether it read them: callers give one container per frame a read, round-robin.
+   * Reads up to `budget` of this glass's colour cells (LiquidColours.read): a pass under way goes
+   * on; a new one begins only if the lattices or the colourer changed and COLOUR_REFRESH_MS of
+   * `now` (performance.now(), ms) have passed since the last one began. Returns the cells read.
    */
-  refreshColours(now = Number.POSITIVE_INFINITY): boolean {
-    if (!this.colours || this.container.volume <= EMPTY_GLASS_M3) return false;
-    if (now - this.coloursReadAt < COLOUR_REFRESH_MS) return false;
-    if (!this.colours.update()) return false;
-    if (Number.isFinite(now)) this.coloursReadAt = now;
+  readColours(now: number, budget: number): number {
+    const cs = this.colours;
+    if (!cs || this.container.volume <= EMPTY_GLASS_M3) return 0;
+    const going = cs.reading;
+    if (!going && now - this.coloursReadAt < COLOUR_REFRESH_MS) return 0;
+    const n = cs.read(budget);
+    if (n > 0 && !going) this.coloursReadAt = now;
+    if (n > 0 && !cs.reading) this.setPlaneMap();
+    return n;
+  }
+
+  private setPlaneMap(): void {
     const pl = this.container.mixing!.plane;
     (this.body.material.uniforms.uPlaneMap.value as Vector4).set(pl.radius, pl.rowHeight, pl.maxRows, pl.rows);
-    return true;
   }
 
   setHighlight(on: boolean): void {

@@ -53,6 +53,11 @@ export interface LabViewOptions {
 
 const _v = new Vector3();
 const _size = new Vector2();
+/** colour cells the view reads per second of frame time (about 1 µs each: ≈ 0.4 ms of JS in a
+ * 90 Hz frame), and the most and fewest in one frame */
+const COLOUR_CELLS_PER_S = 36_000;
+const COLOUR_CELLS_MIN = 300;
+const COLOUR_CELLS_MAX = 4_000;
 
 export class LabView {
   readonly renderer: WebGLRenderer;
@@ -91,6 +96,8 @@ export class LabView {
   private readonly pickables: Object3D[] = [];
   private highlighted: string | null = null;
   private colourTurn = 0;
+  /** the glass whose colour pass is under way, if any */
+  private colourBusy: ContainerMesh | null = null;
   /** volumetric glassware's scales, menisci and stopcocks (issue 13), and the desktop loupe */
   readonly volumetric = new Map<string, VolumetricDecor>();
   readonly loupe: Loupe;
@@ -196,26 +203,41 @@ export class LabView {
     return m;
   }
 
-  /** Reads one container's colour lattices this frame: the next after the last one read,
-   * round-robin, that changed and was not read in the last 50 ms (ContainerMesh.refreshColours). */
-  private refreshOneColour(now: number): void {
-    let i = 0;
-    for (const m of this.containers.values()) {
-      if (i > this.colourTurn && m.refreshColours(now)) {
-        this.colourTurn = i;
+  /**
+   * Reads colour cells this frame, within a budget of COLOUR_CELLS_PER_S × dt: a glass's pass
+   * under way goes on first, then the next glasses round-robin that changed and were not begun in
+   * the last 66 ms (ContainerMesh.readColours). So a frame at 90 Hz reads about 400 cells (a big
+   * beaker in five frames), a slow frame a whole glass, and a still bench none.
+   */
+  private readColours(now: number, dt: number): void {
+    let budget = Math.min(COLOUR_CELLS_MAX, Math.max(COLOUR_CELLS_MIN, COLOUR_CELLS_PER_S * dt));
+    const busy = this.colourBusy;
+    if (busy) {
+      budget -= busy.readColours(now, budget);
+      if (!busy.readingColours) this.colourBusy = null;
+      if (budget <= 0) return;
+    }
+    const n = this.containers.size;
+    for (let k = 0; k < n && budget > 0; k++) {
+      const i = (this.colourTurn + 1 + k) % n;
+      const m = this.containerAt(i);
+      if (!m || m === busy) continue;
+      const read = m.readColours(now, budget);
+      if (read === 0) continue;
+      budget -= read;
+      this.colourTurn = i;
+      if (m.readingColours) {
+        this.colourBusy = m;
         return;
       }
-      i++;
     }
-    i = 0;
-    for (const m of this.containers.values()) {
-      if (i > this.colourTurn) break;
-      if (m.refreshColours(now)) {
-        this.colourTurn = i;
-        return;
-      }
-      i++;
-    }
+  }
+
+  /** The i-th container mesh in insertion order (the colour round-robin). */
+  private containerAt(i: number): ContainerMesh | undefined {
+    let j = 0;
+    for (const m of this.containers.values()) if (j++ === i) return m;
+    return undefined;
   }
 
   /** Draws the film on the outside of glass `id` and its hanging drops (issue 17), in the glass's group. */
@@ -282,9 +304,9 @@ export class LabView {
     for (const m of this.containers.values()) m.sync();
     for (const d of this.volumetric.values()) d.sync();
     const now = performance.now();
-    this.refreshOneColour(now);
-    this.renderer.getDrawingBufferSize(_size);
     const dt = this.lastSync < 0 ? 1 / 60 : Math.min(0.1, (now - this.lastSync) / 1000);
+    this.readColours(now, dt);
+    this.renderer.getDrawingBufferSize(_size);
     this.lastSync = now;
     if (this.instanced) this.instanced.sync(particles);
     else this.particles.sync(particles, dt);

@@ -29,8 +29,8 @@ export interface MixingView {
   readonly surface: SurfaceLatticeView;
   readonly plane: InteriorPlaneView;
   /** displayed linear RGB per surface cell / plane cell, 3 floats each (the model's colourer: dye or chemistry) */
-  surfaceColours?(out: Float32Array): void;
-  planeColours?(out: Float32Array): void;
+  surfaceColours?(out: Float32Array, from?: number, to?: number): void;
+  planeColours?(out: Float32Array, fromRow?: number, toRow?: number): void;
   meanDisplayColour?(out: number[]): void;
   /** changes whenever a lattice changes (absent: re-read every time) */
   readonly revision?: number;
@@ -59,6 +59,8 @@ export class LiquidColours {
   /** the lattices' and the colourer's revisions when the textures were last filled */
   private seenLattice = Number.NaN;
   private seenColourer = Number.NaN;
+  /** where the pass under way has got to: surface cells, then plane cells row by row; −1: none */
+  private cursor = -1;
 
   constructor(readonly mixing: MixingView) {
     const { nx, nz } = mixing.surface;
@@ -74,25 +76,64 @@ export class LiquidColours {
     this.update();
   }
 
-  /** Re-reads the cells into the textures; false (and nothing done) when neither the lattices nor
-   * the colourer changed since the last read, so a still, even glass costs nothing. */
+  /** Re-reads every cell into the textures (finishing a pass under way); false (and nothing
+   * done) when neither the lattices nor the colourer changed since the last read. */
   update(): boolean {
+    return this.read(Number.POSITIVE_INFINITY) > 0;
+  }
+
+  /** Whether a pass begun by read() is still under way. */
+  get reading(): boolean {
+    return this.cursor >= 0;
+  }
+
+  /**
+   * Reads up to `budget` cells (at least one plane row) into the textures: goes on with the pass
+   * under way, or begins one when the lattices or the colourer changed since the last. A pass's
+   * textures are uploaded when it completes, so a glass never shows half an old colour. Returns
+   * the cells read (0: nothing to do, a still, even glass costs nothing).
+   */
+  read(budget: number): number {
     const m = this.mixing;
-    const lattice = m.revision ?? Number.NaN;
-    const colourer = m.colourer?.revision?.() ?? 0;
-    if (lattice === this.seenLattice && colourer === this.seenColourer) return false;
-    this.seenLattice = lattice;
-    this.seenColourer = colourer;
-    if (m.surfaceColours && m.planeColours) {
-      // the model's own display colours (its colourer: the dye, or chemistry when present)
-      m.surfaceColours(this.sf);
-      m.planeColours(this.pf);
+    if (this.cursor < 0) {
+      const lattice = m.revision ?? Number.NaN;
+      const colourer = m.colourer?.revision?.() ?? 0;
+      if (lattice === this.seenLattice && colourer === this.seenColourer) return 0;
+      this.seenLattice = lattice;
+      this.seenColourer = colourer;
+      if (!(m.surfaceColours && m.planeColours)) return this.readAll();
+      this.cursor = 0;
+    }
+    if (!(m.surfaceColours && m.planeColours)) return this.readAll();
+    // the model's own display colours (its colourer: the dye, or chemistry when present)
+    const nS = m.surface.nx * m.surface.nz;
+    const { columns, maxRows } = m.plane;
+    let done = 0;
+    if (this.cursor < nS) {
+      const to = Math.min(nS, this.cursor + budget);
+      m.surfaceColours(this.sf, this.cursor, to);
+      done += to - this.cursor;
+      this.cursor = to;
+    }
+    if (this.cursor >= nS && done < budget) {
+      const row = (this.cursor - nS) / columns;
+      const to = Math.min(maxRows, row + Math.max(1, Math.ceil((budget - done) / columns)));
+      m.planeColours(this.pf, row, to);
+      done += (to - row) * columns;
+      this.cursor = nS + to * columns;
+    }
+    if (this.cursor >= nS + maxRows * columns) {
+      this.cursor = -1;
       toBytes(this.sf, this.s);
       toBytes(this.pf, this.p);
       this.surfaceTex.needsUpdate = true;
       this.planeTex.needsUpdate = true;
-      return true;
     }
+    return Math.max(1, done);
+  }
+
+  /** A lattice view without the model's display passes: the dye's colours, all at once. */
+  private readAll(): number {
     const sl = this.mixing.surface;
     const s = this.s;
     for (let iz = 0; iz < sl.nz; iz++) {
@@ -120,7 +161,7 @@ export class LiquidColours {
       }
     }
     this.planeTex.needsUpdate = true;
-    return true;
+    return sl.nx * sl.nz + pl.columns * pl.maxRows;
   }
 
   dispose(): void {

@@ -83,4 +83,31 @@ describe('colour revisions', () => {
     }
     expect(pinkish, 'the drop shows as pink somewhere on the plane').toBeGreaterThan(0);
   });
+
+  it('a pass read in parts over several frames gives the same textures as one read, uploaded only once complete', () => {
+    const run = bench();
+    run.runUntil(2.5);
+    const m = run.world.containers.find((c) => c.id === 'B')!.mixing;
+    const whole = new LiquidColours(m);
+    const parts = new LiquidColours(m);
+    run.step();
+    expect(whole.update()).toBe(true);
+    const v0 = parts.surfaceTex.version;
+    const cells = m.surface.nx * m.surface.nz + m.plane.columns * m.plane.maxRows;
+    let frames = 0;
+    let read = 0;
+    do {
+      const n = parts.read(300);
+      expect(n).toBeGreaterThan(0);
+      read += n;
+      frames++;
+      if (parts.reading) expect(parts.surfaceTex.version, 'no half-read texture is uploaded').toBe(v0);
+    } while (parts.reading);
+    expect(frames).toBeGreaterThan(3);
+    expect(read).toBeGreaterThanOrEqual(cells);
+    expect(parts.surfaceTex.version).toBe(v0 + 1);
+    expect(Array.from(parts.surfaceTex.image.data as Uint8Array)).toEqual(Array.from(whole.surfaceTex.image.data as Uint8Array));
+    expect(Array.from(parts.planeTex.image.data as Uint8Array)).toEqual(Array.from(whole.planeTex.image.data as Uint8Array));
+    expect(parts.read(300), 'then nothing until the glass changes').toBe(0);
+  });
 });
