@@ -8,7 +8,8 @@ import { dyeToLinear } from '../liquid/dye';
 import { cavityGeometry, glassGeometry, sampledRadii } from './glassGeometry';
 import { LiquidColours } from './LiquidColours';
 import type { Backdrop } from './backdrop';
-import { glassMaterial, liquidBodyMaterial, trackModelMatrix } from './materials';
+import { glassMaterial } from './glassMaterial';
+import { liquidBodyMaterial, trackModelMatrix } from './materials';
 import type { ChemistryView, ContainerView } from './modelTypes';
 import { PROFILE_SAMPLES, SurfaceMesh } from './SurfaceMesh';
 
@@ -54,13 +55,14 @@ export class ContainerMesh {
     backdrop: Backdrop | null = null,
   ) {
     const shape = container.shape;
-    this.glass = new Mesh(glassGeometry(shape), glassMaterial(shape.profile.height + shape.wall, shape.wall));
+    this.glass = new Mesh(glassGeometry(shape), glassMaterial(shape.profile.height + shape.wall, shape.wall, backdrop?.uniforms));
     this.glass.renderOrder = 3;
     const radii = sampledRadii(shape, PROFILE_SAMPLES);
     this.refPath = colourReferencePath(radii);
     this.body = new Mesh(cavityGeometry(shape), liquidBodyMaterial(shape.wall, radii, shape.profile.height, this.refPath, backdrop?.uniforms));
     this.body.renderOrder = 1;
     trackModelMatrix(this.body);
+    trackModelMatrix(this.glass);
     this.surface = new SurfaceMesh(shape, container.surface, backdrop?.uniforms);
     backdrop?.hidden.push(this.glass, this.body, this.surface.mesh);
     const r0 = Math.max(0.002, shape.profile.radiusAt(SEDIMENT_H) * 0.97);

@@ -1,5 +1,4 @@
-// Cheap materials for CPU renderers and headsets alike: glass is a Fresnel reflection with a
-// dark silhouette line and a bright rim (no transmission pass); liquid is clipped in the
+// Cheap materials for CPU renderers and headsets alike (the glass's own is glassMaterial.ts): liquid is clipped in the
 // fragment shader by the free-surface plane in cavity-local coordinates (plus the meniscus at
 // the wall), so it stays level however the glass tilts, and absorbs along the eye's path
 // through it (Beer–Lambert), scattering when turbid. At the high quality level on a screen the
@@ -7,72 +6,6 @@
 
 import { type BufferGeometry, Color, DoubleSide, Matrix4, type Mesh, ShaderMaterial, Vector2, Vector3, Vector4 } from 'three';
 import type { BackdropUniforms } from './backdrop';
-
-const glassVert = /* glsl */ `
-varying vec3 vN;
-varying vec3 vV;
-varying float vY;
-void main() {
-  vec4 wp = modelMatrix * vec4(position, 1.0);
-  vN = normalize(mat3(modelMatrix) * normal);
-  vV = cameraPosition - wp.xyz;
-  vY = position.y;
-  gl_Position = projectionMatrix * viewMatrix * wp;
-}`;
-
-// Glass without a transmission pass, readable against any background: a faint green-grey body
-// (what its thickness absorbs), a bright Fresnel reflection of the room towards the silhouette,
-// and at the very silhouette, where light inside the wall is totally reflected, a dark line —
-// so an edge shows light on dark and dark on light. The rim's top (the wall seen end-on) is a
-// bright ring.
-const glassFrag = /* glsl */ `
-uniform vec3 uTint;
-uniform float uHighlight;
-uniform float uTop;
-uniform float uWall;
-varying vec3 vN;
-varying vec3 vV;
-varying float vY;
-void main() {
-  vec3 n = normalize(vN);
-  vec3 v = normalize(vV);
-  float c = abs(dot(n, v));
-  float fres = 0.05 + 0.95 * pow(1.0 - c, 4.0);
-  vec3 r = reflect(-v, n);
-  float sky = smoothstep(-0.2, 0.9, r.y);
-  float glint = pow(max(0.0, dot(r, normalize(vec3(0.3, 0.9, 0.3)))), 40.0);
-  vec3 env = mix(vec3(0.5, 0.53, 0.55), vec3(0.96, 0.98, 1.0), sky) * uTint;
-  // the body: thickness tints what is behind a little
-  vec3 col = vec3(0.8, 0.88, 0.86);
-  float a = 0.07;
-  // towards the silhouette, the room's reflection
-  float refl = smoothstep(0.6, 0.25, c);
-  col = mix(col, env, refl);
-  a = mix(a, 0.55, refl);
-  // at the silhouette, a dark line (total internal reflection in the wall)
-  float dark = smoothstep(0.26, 0.08, c);
-  col = mix(col, vec3(0.02, 0.03, 0.035), dark);
-  a = mix(a, 0.95, dark);
-  // the rim, seen end-on: a bright ring
-  float rim = smoothstep(uTop - 1.6 * uWall, uTop - 0.2 * uWall, vY);
-  col = mix(col, vec3(1.0), rim * 0.85);
-  a = max(a, rim * 0.8);
-  col = mix(col, vec3(1.0, 0.88, 0.45), uHighlight * max(fres, rim));
-  a = clamp(a + glint + uHighlight * (0.1 + 0.4 * fres), 0.0, 0.95);
-  gl_FragColor = vec4(pow(col, vec3(1.0 / 2.2)) + glint, a);
-}`;
-
-/** The glass of a container: `top` its rim height in the container frame, `wall` its thickness, m. */
-export function glassMaterial(top = 0.1, wall = 0.0015): ShaderMaterial {
-  return new ShaderMaterial({
-    uniforms: { uTint: { value: new Color(0.9, 0.96, 1.0) }, uHighlight: { value: 0 }, uTop: { value: top }, uWall: { value: wall } },
-    vertexShader: glassVert,
-    fragmentShader: glassFrag,
-    transparent: true,
-    depthWrite: false,
-    side: DoubleSide,
-  });
-}
 
 /** capillary rise of the meniscus at the wall for water on clean glass, m, and its decay length (the capillary length) */
 export const MENISCUS_M = 0.0022;
@@ -120,26 +53,18 @@ vec4 absorbAlong(vec3 base, float L, float turbid) {
 }`;
 
 /**
- * GLSL: refraction through the liquid (src/view/backdrop.ts). `seenThrough(p, d, nIn, L)` bends
- * the eye's ray d at the entry point p (cavity-local, nIn the entry surface's normal facing the
- * eye) into the liquid (n = 1.333), follows it to where it leaves (pathInside: wall, floor or
- * free surface), bends it out again (or reflects it there when it is totally reflected) and
- * returns the scene behind at 0.25 m past the exit point, in linear light; L is the path inside,
- * for Beer–Lambert. `displayed()` is the renderer's output transform (Khronos PBR Neutral tone
- * mapping, then the sRGB transfer), so what is seen through the liquid matches what is seen
- * beside it. Needs PATH_GLSL and uModelM (the mesh's model matrix; cavity-local is the mesh's frame less uWall in y) declared before it.
+ * GLSL: the scene behind the glassware (src/view/backdrop.ts), shared by the liquid's and the
+ * glass's refraction: its uniforms, `backdropAt(p)` (the picture where the cavity-local point p
+ * projects on the screen, linear light) and `displayed()`, the renderer's output transform
+ * (Khronos PBR Neutral tone mapping, then the sRGB transfer), so what is seen through matches what
+ * is seen beside it. Needs uModelM (the mesh's model matrix) declared before it.
  */
-export const REFRACT_GLSL = /* glsl */ `
+export const BACKDROP_GLSL = /* glsl */ `
 uniform sampler2D uBackdrop;
 uniform float uBackdropOn;
 uniform vec2 uBackdropSize;
 uniform mat4 projectionMatrix;
 uniform float uWall;
-const float N_LIQUID = 1.333;
-// how much of what a refracting liquid shows is the room's light reflected inside it (the walls'
-// total internal reflection, the meniscus) rather than the scene straight behind: without it a
-// pale solution on the dark bench reads as dark, which real glass lit from a window does not
-const float ROOM_SHARE = 0.45;
 vec3 pbrNeutral(vec3 c) {
   float x = min(c.r, min(c.g, c.b));
   c -= x < 0.08 ? x - 6.25 * x * x : 0.04;
@@ -159,6 +84,23 @@ vec3 backdropAt(vec3 pLocal) {
   vec2 uv = clip.xy / max(clip.w, 1e-4) * 0.5 + 0.5;
   return texture2D(uBackdrop, clamp(uv, vec2(0.002), vec2(0.998))).rgb;
 }
+`;
+
+/**
+ * GLSL: refraction through the liquid (src/view/backdrop.ts). `seenThrough(p, d, nIn, L)` bends
+ * the eye's ray d at the entry point p (cavity-local, nIn the entry surface's normal facing the
+ * eye) into the liquid (n = 1.333), follows it to where it leaves (pathInside: wall, floor or
+ * free surface), bends it out again (or reflects it there when it is totally reflected) and
+ * returns the scene behind at 0.25 m past the exit point, in linear light; L is the path inside,
+ * for Beer–Lambert. Needs PATH_GLSL and uModelM (the mesh's model matrix; cavity-local is the mesh's frame less uWall in y) declared before it.
+ */
+export const REFRACT_GLSL = /* glsl */ `
+${BACKDROP_GLSL}
+const float N_LIQUID = 1.333;
+// how much of what a refracting liquid shows is the room's light reflected inside it (the walls'
+// total internal reflection, the meniscus) rather than the scene straight behind: without it a
+// pale solution on the dark bench reads as dark, which real glass lit from a window does not
+const float ROOM_SHARE = 0.45;
 vec3 seenThrough(vec3 p, vec3 d, vec3 nIn, out float L) {
   vec3 dr = refract(d, nIn, 1.0 / N_LIQUID);
   if (dot(dr, dr) < 1e-6) dr = d;

@@ -17,7 +17,7 @@ import {
   SphereGeometry,
 } from 'three';
 import { TAP_ID } from '../lab/dispensers';
-import { glassMaterial } from './materials';
+import { glassMaterial } from './glassMaterial';
 import { mergeChildrenByMaterial, painted } from './mergeStatic';
 
 export interface BenchDims {

@@ -18,6 +18,20 @@ export async function openLab(context, url, query = '') {
   return { page, errors };
 }
 
+/** Opens the lab with the quality preference set to `level` ('low' | 'medium' | 'high' | 'auto'),
+ * which this browser profile then keeps: a test that pins a level sets 'auto' again at its end. */
+export async function openLabAt(context, url, level, query = '') {
+  const { page, errors } = await openLab(context, url, query);
+  await page.evaluate((q) => {
+    const k = 'meniscus.preferences';
+    localStorage.setItem(k, JSON.stringify({ ...JSON.parse(localStorage.getItem(k) ?? '{}'), quality: q }));
+  }, level);
+  await page.reload();
+  await page.waitForFunction(() => window.meniscus !== undefined, null, { timeout: 30_000 });
+  await page.evaluate(() => window.meniscus.ready);
+  return { page, errors };
+}
+
 export const report = (page) => page.evaluate(() => window.meniscus.report());
 
 export function assert(cond, msg) {

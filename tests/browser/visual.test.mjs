@@ -2,7 +2,7 @@
 // spills leave a wet patch. Screenshots are decoded with png.mjs; the stream's particles are
 // read from window.meniscus.stream() to know where to look.
 import { join } from 'node:path';
-import { assert, openLab, report, waitReport } from './harness.mjs';
+import { assert, openLab, openLabAt, report, waitReport } from './harness.mjs';
 import { readPng } from './png.mjs';
 
 const GRAB_H = 0.095 * 0.6; // beaker-250's grab point above its base, m
@@ -186,9 +186,20 @@ function edgeContrast(png, xEdge, y, outward) {
 }
 
 export async function glassEdgeIsVisibleAgainstBenchAndWall({ context, url, artifacts }) {
-  const { page } = await openLab(context, url);
+  // at high the silhouette is traced through the wall (src/view/glassMaterial.ts); at medium and
+  // low a dark line stands for it: either way the edge must stand out
+  try {
+    for (const level of ['high', 'medium']) await glassEdgesAt(context, url, artifacts, level);
+  } finally {
+    const { page } = await openLabAt(context, url, 'auto');
+    await page.close();
+  }
+}
+
+async function glassEdgesAt(context, url, artifacts, level) {
+  const { page } = await openLabAt(context, url, level);
   await page.waitForTimeout(300);
-  const file = join(artifacts, 'glass-edges.png');
+  const file = join(artifacts, `glass-edges-${level}.png`);
   await page.screenshot({ path: file });
   const png = readPng(file);
   // empty glass against the bench (the waste beaker) and against the back wall (the cylinder above its water)
@@ -203,9 +214,10 @@ export async function glassEdgeIsVisibleAgainstBenchAndWall({ context, url, arti
     const left = await page.evaluate(([x, y, z]) => window.meniscus.clientOf(x, y, z), [w.x - rOut, w.y - 0.9, w.z + 0.5]);
     const er = edgeContrast(png, Math.round(right.x), Math.round(c.y), 1);
     const el = edgeContrast(png, Math.round(left.x), Math.round(c.y), -1);
-    console.log(`     ${id} edge at ${Math.round(c.y)} px: background ${er.bg.map(Math.round)}, contrast left ${el.best.toFixed(0)} right ${er.best.toFixed(0)}`);
-    assert(Math.min(er.best, el.best) > 30, `the edges of ${id} stand out from the background (${el.best.toFixed(0)}, ${er.best.toFixed(0)})`);
+    console.log(`     ${level}: ${id} edge at ${Math.round(c.y)} px: background ${er.bg.map(Math.round)}, contrast left ${el.best.toFixed(0)} right ${er.best.toFixed(0)}`);
+    assert(Math.min(er.best, el.best) > 30, `at ${level} the edges of ${id} stand out from the background (${el.best.toFixed(0)}, ${er.best.toFixed(0)})`);
   }
+  await page.close();
 }
 
 /**
@@ -217,14 +229,7 @@ export async function glassEdgeIsVisibleAgainstBenchAndWall({ context, url, arti
 export async function qualityLevelsTakeEffect({ context, url, artifacts }) {
   const seen = {};
   for (const level of ['low', 'medium', 'high']) {
-    const { page } = await openLab(context, url);
-    await page.evaluate((q) => {
-      const k = 'meniscus.preferences';
-      localStorage.setItem(k, JSON.stringify({ ...JSON.parse(localStorage.getItem(k) ?? '{}'), quality: q }));
-    }, level);
-    await page.reload();
-    await page.waitForFunction(() => window.meniscus !== undefined, null, { timeout: 30_000 });
-    await page.evaluate(() => window.meniscus.ready);
+    const { page } = await openLabAt(context, url, level);
     await page.waitForTimeout(1500); // the colours and (medium, high) the environment
     const q = await page.evaluate(() => window.meniscus.quality());
     await page.screenshot({ path: join(artifacts, `quality-${level}.png`) });
@@ -233,11 +238,7 @@ export async function qualityLevelsTakeEffect({ context, url, artifacts }) {
     await page.close();
   }
   // leave the preference as the other tests expect it
-  const { page } = await openLab(context, url);
-  await page.evaluate(() => {
-    const k = 'meniscus.preferences';
-    localStorage.setItem(k, JSON.stringify({ ...JSON.parse(localStorage.getItem(k) ?? '{}'), quality: 'auto' }));
-  });
+  const { page } = await openLabAt(context, url, 'auto');
   await page.close();
   console.log(`     ${Object.entries(seen).map(([l, q]) => `${l}: ${q.draw_calls} draws, ${q.triangles} triangles, IBL ${q.environment}`).join('; ')}`);
   for (const l of ['low', 'medium', 'high']) assert(seen[l].level === l && !seen[l].auto, `${l} is in effect when chosen (${JSON.stringify(seen[l])})`);
