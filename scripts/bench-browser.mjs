@@ -71,6 +71,15 @@ async function run(kind, quality) {
     await pourAndStir(page, (p) => drawLoad(p, load));
     const stats = await page.evaluate(() => window.meniscus.stats());
     const rep = await page.evaluate(() => window.meniscus.report());
+    // the same pour and stir on a 90 Hz frame clock (?frameclock=90: each frame advances 1/90 s
+    // whatever this renderer's frame rate), so sim+JS per frame is measured at a headset's rate
+    await page.goto(`${url}?autosave=off&frameclock=90`);
+    await page.waitForFunction(() => window.meniscus !== undefined);
+    await page.evaluate(() => window.meniscus.ready);
+    await page.waitForTimeout(1000);
+    await pourAndStir(page);
+    const at90 = await page.evaluate(() => window.meniscus.stats());
+    const rep90 = await page.evaluate(() => window.meniscus.report());
     // the stream at ~5000 particles in flight: the tap at 12 000 particles/s into the sink (the most ?stress allows)
     await page.goto(`${url}?stress=12000&autosave=off`);
     await page.waitForFunction(() => window.meniscus !== undefined);
@@ -100,8 +109,12 @@ async function run(kind, quality) {
       world_step_ms_median: +rep.diagnostics.step_ms_median.toFixed(2),
       // sim+JS for a 60 Hz display (one frame = 2 steps of 1/120 s)
       sim_js_ms_at_60hz_est: +(stats.view_ms_median + 2 * rep.diagnostics.step_ms_median).toFixed(2),
-      // and for a 90 Hz headset (one frame = 4/3 steps on average): the issue 12 budget is 2 ms
-      sim_js_ms_at_90hz_est: +(stats.view_ms_median + (120 / 90) * rep.diagnostics.step_ms_median).toFixed(2),
+      // measured on the 90 Hz frame clock (the issue 12 budget is 2 ms): median and p95 of sim+JS,
+      // the app's share, and the model's steps per frame (4/3 on average)
+      sim_js_ms_at_90hz_median: +at90.js_ms_median.toFixed(2),
+      sim_js_ms_at_90hz_p95: +at90.js_ms_p95.toFixed(2),
+      app_js_ms_at_90hz_median: +at90.view_ms_median.toFixed(2),
+      world_step_ms_at_90hz_median: +rep90.diagnostics.step_ms_median.toFixed(2),
       frame_ms_median: +stats.frame_ms_median.toFixed(1),
       frame_ms_p95: +stats.frame_ms_p95.toFixed(1),
       fps_median: +(1000 / Math.max(1, stats.frame_ms_median)).toFixed(1),
@@ -161,6 +174,6 @@ if (json) console.log(JSON.stringify(out, null, 2));
 else {
   console.log(`JS ${out.js_gzip_kB} kB gzipped (${out.js_gzip_with_iwer_kB} kB with IWER)`);
   for (const r of results) {
-    console.log(`${r.gl} (${r.quality}): ${r.renderer}\n  ${r.draw_calls} draw calls, ${r.triangles} triangles; stream JS ${r.stream_js_ms_median} ms at ${r.stream_particles} particles\n  sim+JS ${r.sim_js_ms_median} ms median, ${r.sim_js_ms_p95} ms p95 (app ${r.app_js_ms_median} ms + ${r.world_steps_per_frame_median} world steps of ${r.world_step_ms_median} ms; at 90 Hz ≈ ${r.sim_js_ms_at_90hz_est} ms); frame ${r.frame_ms_median} ms (${r.fps_median} fps, idle ${r.idle_fps} fps); first frame ${r.first_frame_ms} ms`);
+    console.log(`${r.gl} (${r.quality}): ${r.renderer}\n  ${r.draw_calls} draw calls, ${r.triangles} triangles; stream JS ${r.stream_js_ms_median} ms at ${r.stream_particles} particles\n  sim+JS ${r.sim_js_ms_median} ms median, ${r.sim_js_ms_p95} ms p95 (app ${r.app_js_ms_median} ms + ${r.world_steps_per_frame_median} world steps of ${r.world_step_ms_median} ms); on a 90 Hz frame clock sim+JS ${r.sim_js_ms_at_90hz_median} ms median (app ${r.app_js_ms_at_90hz_median} ms), ${r.sim_js_ms_at_90hz_p95} ms p95; frame ${r.frame_ms_median} ms (${r.fps_median} fps, idle ${r.idle_fps} fps); first frame ${r.first_frame_ms} ms`);
   }
 }

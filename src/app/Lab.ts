@@ -68,6 +68,9 @@ export class Lab {
   private bubblesView: BubblesView | null = null;
   /** lab seconds per wall second (a scripted replay runs faster; fixed steps keep the physics the same) */
   timeScale = 1;
+  /** frames advance by 1/frameClock_Hz s each, whatever the display's rate (?frameclock, the
+   * bench); null: by the time between frames */
+  frameClock_Hz: number | null = null;
   readonly view: LabView;
   readonly grabbables: Grabbables;
   readonly desktop: DesktopInput;
@@ -393,7 +396,7 @@ export class Lab {
   }
 
   private frame(now: number): void {
-    const dt = Math.max(0, (now - this.last) / 1000);
+    const dt = this.frameClock_Hz ? 1 / this.frameClock_Hz : Math.max(0, (now - this.last) / 1000);
     this.stats.frame.push(now - this.last);
     this.last = now;
     const t0 = performance.now();
@@ -405,7 +408,7 @@ export class Lab {
     this.grabbables.syncFrom();
     const a1 = performance.now();
     this.syncProps();
-    this.view.sync(this.world.particles);
+    this.view.sync(this.world.particles, Math.min(dt, MAX_FRAME_DT));
     this.inversionView?.sync(Math.min(dt, MAX_FRAME_DT) * this.timeScale);
     this.instrumentsView?.sync();
     if (this.heaterView) {

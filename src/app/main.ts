@@ -55,6 +55,7 @@ async function boot(): Promise<void> {
   const seed = link?.seed ?? learner.seed ?? (await browserLearnerId(kv));
   const root = document.getElementById('app')!;
   const { lab, session, ui, replaying, scoped, progress } = await createLabApp(root, { particles: params.particles, search: location.search, seed, showSeed: !link, link, kv, save });
+  lab.frameClock_Hz = params.frameClock;
   if (params.fuzz || params.ea) installHardening(lab, { ...params, xrDevice });
   const notices = new Notices(root);
   notify = (slot, key, values) => {

@@ -2,7 +2,8 @@
 // input"). Nothing from the URL reaches the DOM as markup. A malformed value falls back to its
 // default (the lab still starts); `warnings` names each rejected parameter so the app can log it.
 // Each value is checked whole (issue 18): no cut before the check, numbers in plain decimal
-// only (no '0x10', no spaces, no empty value). `?stress` is bounded by the particle pool.
+// only (no '0x10', no spaces, no empty value). `?stress` is bounded by the particle pool;
+// `?frameclock=90` (24–240 Hz) is the browser bench's fixed frame clock.
 
 import { z } from 'zod';
 import { PARTICLE_CAPACITY } from '../lab/bench-layout';
@@ -21,6 +22,9 @@ export interface LaunchParams {
   particles: 'points' | 'instanced';
   /** keep the faucet running at this many particles per second into the sink (bench), 0 = off */
   stress: number;
+  /** advance every frame by 1/frameClock s whatever the display does (the bench's honest
+   * per-frame figures at a headset's rate on a slow renderer), null = real time */
+  frameClock: number | null;
   /** drive the lab with seeded random input (issue 7, PhET's ?fuzz) */
   fuzz: boolean;
   /** the fuzzer's seed (a 32-bit unsigned integer) */
@@ -46,6 +50,7 @@ const FIELDS = {
   perf: flag,
   particles: z.enum(['points', 'instanced']),
   stress: z.string().regex(/^\d{1,9}$/, 'expected a whole number of particles per second').transform(Number),
+  frameclock: decimal.pipe(z.number().min(24).max(240)),
   fuzz: flag,
   seed: z.string().regex(/^\d{1,10}$/).transform(Number).pipe(z.number().int().min(0).max(0xffffffff)),
   fuzzRate: decimal.pipe(z.number().min(0.1).max(500)),
@@ -77,6 +82,7 @@ export function parseParams(search: string): LaunchParams {
     perf: get('perf') !== undefined,
     particles: get('particles') ?? 'points',
     stress: boundStress(get('stress') ?? 0, warnings),
+    frameClock: get('frameclock') ?? null,
     fuzz: get('fuzz') !== undefined,
     seed: get('seed') ?? 1,
     fuzzRate: get('fuzzRate') ?? 30,

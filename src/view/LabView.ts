@@ -79,7 +79,8 @@ export class LabView {
   readonly innerFilms = new Map<string, FilmMesh>();
   private readonly containerViews: ContainerView[] = [];
   private readonly shadows: ContactShadow[] = [];
-  private lastSync = -1;
+  /** the frames' time summed, ms (the colour reads' clock) */
+  private colourClock = 0;
   /** the room, with and without its small things (low quality shows the plain one) */
   private readonly room = labRoom(true);
   private readonly roomPlain = labRoom(false);
@@ -300,14 +301,13 @@ export class LabView {
     if (id) this.containers.get(id)?.setHighlight(true);
   }
 
-  sync(particles: ParticlesView): void {
+  /** Follows the model: `dt` is the frame's time, s (the lab's frame clock). */
+  sync(particles: ParticlesView, dt: number): void {
     for (const m of this.containers.values()) m.sync();
     for (const d of this.volumetric.values()) d.sync();
-    const now = performance.now();
-    const dt = this.lastSync < 0 ? 1 / 60 : Math.min(0.1, (now - this.lastSync) / 1000);
-    this.readColours(now, dt);
+    this.colourClock += dt * 1000;
+    this.readColours(this.colourClock, dt);
     this.renderer.getDrawingBufferSize(_size);
-    this.lastSync = now;
     if (this.instanced) this.instanced.sync(particles);
     else this.particles.sync(particles, dt);
     this.splashes.update(dt, _size.y);

@@ -9,6 +9,11 @@ describe('parseParams', () => {
     expect(p).toMatchObject({ xrEmulate: false, perf: false, particles: 'points', stress: 0, fuzz: false, seed: 1, fuzzRate: 30, ea: false, noAutosave: false, warnings: [] });
   });
 
+  it('reads the bench frame clock: none by default, 90 Hz when asked', () => {
+    expect(parseParams('').frameClock).toBeNull();
+    expect(parseParams('?frameclock=90')).toMatchObject({ frameClock: 90, warnings: [] });
+  });
+
   it('reads the fuzz and assertion flags', () => {
     const p = parseParams('?fuzz&ea&seed=4294967295&fuzzRate=120&xr=emulate&autosave=off');
     expect(p).toMatchObject({ fuzz: true, ea: true, seed: 4294967295, fuzzRate: 120, xrEmulate: true, noAutosave: true, warnings: [] });
@@ -27,6 +32,9 @@ describe('parseParams', () => {
     ['?xr=real', 'xr'],
     ['?ea=%3Cscript%3E', 'ea'],
     ['?autosave=on', 'autosave'],
+    ['?frameclock=10', 'frameclock'],
+    ['?frameclock=1000', 'frameclock'],
+    ['?frameclock=ninety', 'frameclock'],
   ])('%s is rejected and named', (search, key) => {
     const p = parseParams(search);
     expect(p.warnings).toHaveLength(1);
