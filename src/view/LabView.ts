@@ -184,6 +184,38 @@ export class LabView {
     room.dispose();
     pmrem.dispose();
     this.setQuality(this.quality);
+    this.warmShaders(); // the lit materials now take the environment map: new programs
+  }
+
+  /**
+   * Compiles the program of every material in the scene, hidden objects' too: the stream, the
+   * splashes, the films, the wet patches and the sediment appear only once liquid moves, and
+   * linking their shaders then stalled the first pour for about 0.3 s (seen in a CPU profile).
+   * Once compiled, each program's first-use checks run too (below).
+   * The objects are shown only for the synchronous part of compileAsync (it gathers the
+   * materials before it returns), so no frame draws them.
+   */
+  private warmShaders(): void {
+    const hidden: Object3D[] = [];
+    this.scene.traverse((o) => {
+      if (o.visible) return;
+      hidden.push(o);
+      o.visible = true;
+    });
+    let ready: Promise<unknown>;
+    try {
+      ready = this.renderer.compileAsync(this.scene, this.camera);
+    } finally {
+      for (const o of hidden) o.visible = false;
+    }
+    // three checks a program and reads its uniforms on its first draw, which waits on the GPU
+    // process for the link (that was the stall): do it now, while nothing is pouring
+    void ready.then(() => {
+      for (const p of this.renderer.info.programs ?? []) {
+        p.getUniforms();
+        p.getAttributes();
+      }
+    });
   }
 
   addContainer(c: ContainerView, chemistry: ChemistryView | null = null, solidColours: Float32Array | null = null): ContainerMesh {
@@ -316,7 +348,8 @@ export class LabView {
     for (const f of this.innerFilms.values()) f.update();
     if (!this.instanced) this.particles.mesh.visible = this.particles.drawn > 0;
     if (SETTINGS[this.quality].contactShadows) for (const sh of this.shadows) sh.sync();
-    if (++this.frames > 1 && !this.envPending && SETTINGS[this.quality].environment) void this.makeEnvironment();
+    if (++this.frames === 2) this.warmShaders();
+    if (this.frames > 1 && !this.envPending && SETTINGS[this.quality].environment) void this.makeEnvironment();
     if (this.qualityAuto) {
       const budget = this.renderer.xr.isPresenting ? 1000 / 72 : 1000 / 60;
       const next = this.auto.push(dt * 1000, budget);
