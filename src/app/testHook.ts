@@ -54,8 +54,8 @@ export interface MeniscusHook {
     puddle: { mL: number; cells: { x: number; z: number; cx: number; cy: number; wet: number }[] };
     towel: { x: number; y: number; z: number; held_mL: number } | null;
   };
-  /** the quality level in effect, whether it is chosen automatically, the last frame's draw calls and triangles, the IBL and liquid refraction */
-  quality(): { level: string; auto: boolean; draw_calls: number; triangles: number; environment: boolean; refraction: boolean };
+  /** the quality level in effect, whether it is chosen automatically, the last frame's draw calls and triangles, the shader programs made so far, the IBL and liquid refraction */
+  quality(): { level: string; auto: boolean; draw_calls: number; triangles: number; programs: number; environment: boolean; refraction: boolean };
   /** VR presence (issue 12): models loaded, rays shown, haptic pulses requested, turns and
    * recentrings, the bench height the learner sees (m above their floor), the viewer's scene
    * position, and every grabbable's grab point (scene m) */
@@ -117,7 +117,7 @@ export function installHook(lab: Lab | null, ready: Promise<void>, xrDevice: unk
     quality: () => {
       const v = lab!.view;
       const r = v.renderer.info.render;
-      return { level: v.quality, auto: v.qualityAuto, draw_calls: r.calls, triangles: r.triangles, environment: v.scene.environment !== null, refraction: v.backdrop.enabled };
+      return { level: v.quality, auto: v.qualityAuto, draw_calls: r.calls, triangles: r.triangles, programs: v.renderer.info.programs?.length ?? 0, environment: v.scene.environment !== null, refraction: v.backdrop.enabled };
     },
     lesson: () => (session?.player ? JSON.parse(JSON.stringify(session.player.state)) : null),
     notebook: () => JSON.parse(JSON.stringify(session?.notebook.entries ?? [])),

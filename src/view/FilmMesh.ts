@@ -7,7 +7,7 @@
 // for the sleeve, one instanced draw for the drops; the texture is rewritten only when the film
 // changed. Units: m, m³.
 
-import { DataTexture, DoubleSide, Group, InstancedMesh, LinearFilter, Matrix4, Mesh, MeshPhysicalMaterial, BufferAttribute, BufferGeometry, RGBAFormat, ShaderMaterial, SphereGeometry, UnsignedByteType } from 'three';
+import { DataTexture, DoubleSide, Group, InstancedMesh, LinearFilter, Matrix4, Mesh, MeshStandardMaterial, BufferAttribute, BufferGeometry, RGBAFormat, ShaderMaterial, SphereGeometry, UnsignedByteType } from 'three';
 
 /** The slice of a wall film the view reads (WallFilm satisfies it). */
 export interface FilmView {
@@ -135,7 +135,9 @@ export class FilmMesh {
     this.sleeve.renderOrder = 3;
     this.sleeve.name = 'film';
     this.sleeve.visible = false;
-    const dropMat = new MeshPhysicalMaterial({ color: 0xe8f2ff, roughness: 0.05, transmission: 0.6, transparent: true, opacity: 0.8, thickness: 0.002 });
+    // glossy and see-through by blending, not three's transmission (which would draw the whole
+    // scene a second time every frame a drop hangs, the cost the glass and liquid avoid)
+    const dropMat = new MeshStandardMaterial({ color: 0xe8f2ff, roughness: 0.05, metalness: 0, transparent: true, opacity: 0.55, depthWrite: false });
     this.drops = new InstancedMesh(new SphereGeometry(1, 10, 8), dropMat, 2 * na);
     this.drops.count = 0;
     this.drops.name = 'film-drops';
@@ -200,6 +202,6 @@ export class FilmMesh {
     this.sleeve.material.dispose();
     this.tex.dispose();
     this.drops.geometry.dispose();
-    (this.drops.material as MeshPhysicalMaterial).dispose();
+    (this.drops.material as MeshStandardMaterial).dispose();
   }
 }

@@ -109,7 +109,20 @@ export async function streamIsContinuousBand({ context, url, artifacts }) {
 }
 
 export async function tricklesBeadIntoDropsAndSpillsLeaveAWetPatch({ context, url, artifacts }) {
-  const { page } = await openLab(context, url);
+  try {
+    await trickleOntoTheBench(context, url, artifacts);
+  } finally {
+    const { page } = await openLabAt(context, url, 'auto');
+    await page.close();
+  }
+}
+
+async function trickleOntoTheBench(context, url, artifacts) {
+  // medium pinned, so that the programs made before the pour are all there are (auto could step down mid-pour)
+  const { page } = await openLabAt(context, url, 'medium');
+  await page.waitForFunction(() => window.meniscus.quality().environment, null, { timeout: 20_000 });
+  await page.waitForTimeout(500);
+  const programs = (await page.evaluate(() => window.meniscus.quality())).programs;
   // pour onto the bench, well away from every glass: the drops splash and leave a wet patch
   await liftOver(page, 0.3, 0.1);
   const before = await report(page);
@@ -129,6 +142,11 @@ export async function tricklesBeadIntoDropsAndSpillsLeaveAWetPatch({ context, ur
   assert(s.points.length > 0, 'particles were in flight');
   assert(s2.splashes > 0, 'drops splashed where they landed');
   assert(s2.wet_mL > 0.3 * (after.totals.spilled_mL - before.totals.spilled_mL), `the spill left a wet patch (${s2.wet_mL.toFixed(2)} mL of ${(after.totals.spilled_mL - before.totals.spilled_mL).toFixed(2)})`);
+  // the stream, the splashes and the wet patch were compiled after the first frame (LabView.warmShaders), not mid-pour
+  const programsAfter = (await page.evaluate(() => window.meniscus.quality())).programs;
+  console.log(`     shader programs: ${programs} before the pour, ${programsAfter} after`);
+  assert(programs > 10 && programsAfter === programs, `no shader program was made during the pour (${programs} → ${programsAfter})`);
+  await page.close();
 }
 
 const lum = (c) => 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
