@@ -17,14 +17,18 @@ import { Color, DoubleSide, Matrix4, ShaderMaterial } from 'three';
 import type { BackdropUniforms } from './backdrop';
 import { BACKDROP_GLSL, noBackdrop } from './materials';
 
-const glassVert = /* glsl */ `
+/** what the vertex shader hands the fragment shader (declared in both) */
+const VARYINGS = /* glsl */ `
 varying vec3 vN;
 varying vec3 vV;
 varying float vY;
 varying vec3 vPos;
 varying vec3 vNl;
 varying vec3 vCamL;
-void main() {
+`;
+
+const glassVert = /* glsl */ `
+${VARYINGS}void main() {
   vec4 wp = modelMatrix * vec4(position, 1.0);
   vN = normalize(mat3(modelMatrix) * normal);
   vV = cameraPosition - wp.xyz;
@@ -42,13 +46,7 @@ uniform float uTop;
 uniform mat4 uModelM;
 ${BACKDROP_GLSL}
 const float N_GLASS = 1.5;
-varying vec3 vN;
-varying vec3 vV;
-varying float vY;
-varying vec3 vPos;
-varying vec3 vNl;
-varying vec3 vCamL;
-// how far along d from o (horizontal distance from the axis of radius r) the ray meets the
+${VARYINGS}// how far along d from o (horizontal distance from the axis of radius r) the ray meets the
 // vertical cylinder of radius r: the nearer crossing, or the farther one from inside; 0 if none
 float toCylinder(vec3 o, vec3 d, float r, bool far) {
   float a = dot(d.xz, d.xz);
