@@ -3,7 +3,7 @@
 // wheel tilt) and a stir (the rod dragged in circles in the 250 mL beaker), then reports
 // sim+JS ms per frame (median, p95: performance.now() around input → world.advance → view
 // sync in the page), frame time, time to first frame and the gzipped JS size.
-//   node scripts/bench-browser.mjs [--json] [--gl=auto|swiftshader|llvmpipe|both] [--particles] [--quality=low,medium,high]
+//   node scripts/bench-browser.mjs [--json] [--gl=auto|swiftshader|llvmpipe|both] [--particles] [--quality=low,medium,high] [--viewport=WxH]
 // Each run is made at each quality level (issue 12; the preference is set before the load) and
 // adds: quality, draw_calls and triangles (renderer.info, the most seen during the pour), and
 // stream_js_ms_median (the stream's own JS per frame, StreamMesh.sync, with
@@ -20,6 +20,9 @@ const argv = process.argv.slice(2);
 const json = argv.includes('--json');
 const glOpt = argv.find((a) => a.startsWith('--gl='))?.slice(5) ?? 'auto';
 const qualities = (argv.find((a) => a.startsWith('--quality='))?.slice(10) ?? 'low,medium,high').split(',');
+// --viewport=WxH (default 1280x720): a small one shows how much of the JS time here is the CPU
+// rasterizer's threads competing with the page for this machine's cores
+const [vw, vh] = (argv.find((a) => a.startsWith('--viewport='))?.slice(11) ?? '1280x720').split('x').map(Number);
 const log = (...a) => json || console.log(...a);
 
 requireChromium();
@@ -56,7 +59,7 @@ async function run(kind, quality) {
   const browser = await launch(glArgs(kind === 'llvmpipe' ? 'mesa' : kind));
   try {
     const page = await browser.context.newPage();
-    await page.setViewportSize({ width: 1280, height: 720 });
+    await page.setViewportSize({ width: vw, height: vh });
     await setQuality(page, url, quality);
     const load = { draw_calls: 0, triangles: 0, level: '' };
     const t0 = Date.now();
@@ -98,7 +101,7 @@ async function run(kind, quality) {
       stream_js_ms_p95: +st.js_ms_p95.toFixed(3),
       stream_particles: inFlight,
       renderer,
-      viewport: '1280x720',
+      viewport: `${vw}x${vh}`,
       idle_fps: +(1000 / Math.max(1, idle.frame_ms_median)).toFixed(1),
       sim_js_ms_median: +stats.js_ms_median.toFixed(2),
       sim_js_ms_p95: +stats.js_ms_p95.toFixed(2),
@@ -118,7 +121,9 @@ async function run(kind, quality) {
       frame_ms_median: +stats.frame_ms_median.toFixed(1),
       frame_ms_p95: +stats.frame_ms_p95.toFixed(1),
       fps_median: +(1000 / Math.max(1, stats.frame_ms_median)).toFixed(1),
+      // from the lab's construction, and from the page's navigation (the issue 12 budget: 2 s)
       first_frame_ms: Math.round(stats.first_frame_ms),
+      first_frame_since_navigation_ms: Math.round(stats.first_frame_since_navigation_ms),
       load_to_first_frame_ms: loadToFirstFrame,
       frames: stats.frames,
       poured_mL: +(rep.containers['beaker-100'].volume_mL - 30).toFixed(1),
@@ -174,6 +179,6 @@ if (json) console.log(JSON.stringify(out, null, 2));
 else {
   console.log(`JS ${out.js_gzip_kB} kB gzipped (${out.js_gzip_with_iwer_kB} kB with IWER)`);
   for (const r of results) {
-    console.log(`${r.gl} (${r.quality}): ${r.renderer}\n  ${r.draw_calls} draw calls, ${r.triangles} triangles; stream JS ${r.stream_js_ms_median} ms at ${r.stream_particles} particles\n  sim+JS ${r.sim_js_ms_median} ms median, ${r.sim_js_ms_p95} ms p95 (app ${r.app_js_ms_median} ms + ${r.world_steps_per_frame_median} world steps of ${r.world_step_ms_median} ms); on a 90 Hz frame clock sim+JS ${r.sim_js_ms_at_90hz_median} ms median (app ${r.app_js_ms_at_90hz_median} ms), ${r.sim_js_ms_at_90hz_p95} ms p95; frame ${r.frame_ms_median} ms (${r.fps_median} fps, idle ${r.idle_fps} fps); first frame ${r.first_frame_ms} ms`);
+    console.log(`${r.gl} (${r.quality}): ${r.renderer}\n  ${r.draw_calls} draw calls, ${r.triangles} triangles; stream JS ${r.stream_js_ms_median} ms at ${r.stream_particles} particles\n  sim+JS ${r.sim_js_ms_median} ms median, ${r.sim_js_ms_p95} ms p95 (app ${r.app_js_ms_median} ms + ${r.world_steps_per_frame_median} world steps of ${r.world_step_ms_median} ms); on a 90 Hz frame clock sim+JS ${r.sim_js_ms_at_90hz_median} ms median (app ${r.app_js_ms_at_90hz_median} ms), ${r.sim_js_ms_at_90hz_p95} ms p95; frame ${r.frame_ms_median} ms (${r.fps_median} fps, idle ${r.idle_fps} fps); first frame ${r.first_frame_since_navigation_ms} ms after navigation (${r.first_frame_ms} ms after the lab was built)`);
   }
 }

@@ -36,7 +36,9 @@ export class FrameStats {
   /** world steps taken per frame */
   readonly steps = new Ring(600);
   frames = 0;
+  /** the first frame, ms after the lab was built, and after the page's navigation began (performance.now()) */
   firstFrameAt = 0;
+  firstFrameSinceNavigation = 0;
 
   summary(): {
     frames: number;
@@ -48,6 +50,7 @@ export class FrameStats {
     frame_ms_median: number;
     frame_ms_p95: number;
     first_frame_ms: number;
+    first_frame_since_navigation_ms: number;
   } {
     const js = this.js.values();
     const fr = this.frame.values();
@@ -62,6 +65,7 @@ export class FrameStats {
       frame_ms_median: quantile(fr, 0.5),
       frame_ms_p95: quantile(fr, 0.95),
       first_frame_ms: this.firstFrameAt,
+      first_frame_since_navigation_ms: this.firstFrameSinceNavigation,
     };
   }
 }

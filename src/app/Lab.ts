@@ -430,6 +430,7 @@ export class Lab {
     this.stats.frames++;
     if (this.stats.frames === 1) {
       this.stats.firstFrameAt = performance.now() - this.startedAt;
+      this.stats.firstFrameSinceNavigation = performance.now();
       this.firstFrame();
     }
   }
