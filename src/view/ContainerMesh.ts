@@ -145,10 +145,12 @@ export class ContainerMesh {
     else m.color.copy(this.colour).multiplyScalar(0.72);
   }
 
-  /** Re-reads every colour cell now, if the lattices or the colourer changed (a new glass). */
+  /** Re-reads every colour cell now if the lattices or the colourer changed, and maps the
+   * plane texture onto the glass (a new glass: its textures were filled when they were made). */
   refreshColours(): void {
     if (!this.colours || this.container.volume <= EMPTY_GLASS_M3) return;
-    if (this.colours.update()) this.setPlaneMap();
+    this.colours.update();
+    this.setPlaneMap();
   }
 
   /** Whether a pass over this glass's colour cells is under way (readColours goes on with it). */

@@ -97,6 +97,8 @@ export class LabView {
   private readonly pickables: Object3D[] = [];
   private highlighted: string | null = null;
   private colourTurn = 0;
+  /** the containers' meshes in the order they were added (the colour round-robin) */
+  private readonly containerMeshes: ContainerMesh[] = [];
   /** the glass whose colour pass is under way, if any */
   private colourBusy: ContainerMesh | null = null;
   /** volumetric glassware's scales, menisci and stopcocks (issue 13), and the desktop loupe */
@@ -221,6 +223,7 @@ export class LabView {
   addContainer(c: ContainerView, chemistry: ChemistryView | null = null, solidColours: Float32Array | null = null): ContainerMesh {
     const m = new ContainerMesh(c, chemistry, solidColours, this.backdrop);
     this.containers.set(c.id, m);
+    this.containerMeshes.push(m);
     this.containerViews.push(c);
     const sh = new ContactShadow(c);
     sh.mesh.visible = SETTINGS[this.quality].contactShadows;
@@ -250,11 +253,12 @@ export class LabView {
       if (!busy.readingColours) this.colourBusy = null;
       if (budget <= 0) return;
     }
-    const n = this.containers.size;
+    const all = this.containerMeshes;
+    const n = all.length;
     for (let k = 0; k < n && budget > 0; k++) {
       const i = (this.colourTurn + 1 + k) % n;
-      const m = this.containerAt(i);
-      if (!m || m === busy) continue;
+      const m = all[i];
+      if (m === busy) continue;
       const read = m.readColours(now, budget);
       if (read === 0) continue;
       budget -= read;
@@ -264,13 +268,6 @@ export class LabView {
         return;
       }
     }
-  }
-
-  /** The i-th container mesh in insertion order (the colour round-robin). */
-  private containerAt(i: number): ContainerMesh | undefined {
-    let j = 0;
-    for (const m of this.containers.values()) if (j++ === i) return m;
-    return undefined;
   }
 
   /** Draws the film on the outside of glass `id` and its hanging drops (issue 17), in the glass's group. */

@@ -2,8 +2,8 @@
 // per surface cell, fetched per vertex) and the interior plane (columns × rows, sampled by
 // the liquid body's fragment shader at each side-face point's height and horizontal offset).
 // The model carries dye optical densities; texels hold their transmittance (linear RGB, 8 bit).
-// Colours change slowly, so callers refresh one container per frame, round-robin, and a
-// container whose lattices and colourer have not changed since its last read is skipped.
+// Colours change slowly: a glass is read only when its lattices or colourer changed since its
+// last read, and a read may be spread over frames (read(budget)), its textures uploaded whole.
 
 import { DataTexture, LinearFilter, NearestFilter, RGBAFormat, UnsignedByteType } from 'three';
 import { dyeToLinear } from '../liquid/dye';
@@ -101,10 +101,12 @@ export class LiquidColours {
       if (lattice === this.seenLattice && colourer === this.seenColourer) return 0;
       this.seenLattice = lattice;
       this.seenColourer = colourer;
-      if (!(m.surfaceColours && m.planeColours)) return this.readAll();
       this.cursor = 0;
     }
-    if (!(m.surfaceColours && m.planeColours)) return this.readAll();
+    if (!(m.surfaceColours && m.planeColours)) {
+      this.cursor = -1;
+      return this.readAll();
+    }
     // the model's own display colours (its colourer: the dye, or chemistry when present)
     const nS = m.surface.nx * m.surface.nz;
     const { columns, maxRows } = m.plane;
