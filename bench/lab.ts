@@ -2,8 +2,11 @@
 // 90 Hz frame: `lab-default` is four beakers — one pouring into another, one stirred, all
 // diffusing — each with its Speciator, Sediment and fraction-carrying lattices; `lab-colours`
 // adds the view's per-frame work (one container's surface and plane cell colours, round-robin);
-// `stir-250mL` is one stirred 250 mL beaker with a dye diffusing. Target: lab-default ≤ 1.0 ms.
+// `stir-250mL` is one stirred 250 mL beaker with a dye diffusing; `lab-rest` is the app's own
+// free bench (bench-layout.ts) 10 s after it was built, with nothing moving: what a still lab
+// costs. Targets: lab-default ≤ 0.6 ms, lab-rest ≤ 0.05 ms.
 import { parseExperimentValue } from '../src/experiment/index';
+import { benchModel, freeBench } from '../src/lab/bench-layout';
 import { ExperimentRun } from '../src/lab/experiment-run';
 import type { BenchCase } from './case';
 
@@ -91,8 +94,17 @@ function stir250(): () => void {
   return stepper(run);
 }
 
+function labRest(): () => void {
+  const lab = benchModel(freeBench());
+  lab.runUntil(10);
+  return () => {
+    lab.advance(FRAME);
+  };
+}
+
 export const labCases: BenchCase[] = [
   { name: 'lab-default', frames: 900, setup: labDefault },
   { name: 'lab-colours', frames: 600, setup: labColours },
   { name: 'stir-250mL', frames: 900, setup: stir250 },
+  { name: 'lab-rest', frames: 2700, setup: labRest },
 ];
