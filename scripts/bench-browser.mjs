@@ -3,7 +3,13 @@
 // wheel tilt) and a stir (the rod dragged in circles in the 250 mL beaker), then reports
 // sim+JS ms per frame (median, p95: performance.now() around input → world.advance → view
 // sync in the page), frame time, time to first frame and the gzipped JS size.
-//   node scripts/bench-browser.mjs [--json] [--gl=auto|swiftshader|llvmpipe|both] [--particles] [--quality=low,medium,high] [--viewport=WxH]
+//   node scripts/bench-browser.mjs [--json] [--gl=auto|swiftshader|llvmpipe|both] [--particles] [--quality=low,medium,high] [--viewport=WxH] [--cpu-throttle=N]
+// The pour and stir on the 90 Hz frame clock runs twice: at this machine's speed and with the
+// page's CPU throttled N× (CDP Emulation.setCPUThrottlingRate, default 3: a standalone headset's
+// CPU is about 3× slower than a desktop core), reporting per frame main_js_ms (everything the
+// page's main thread does for a frame: input, the model's steps while they run in the page,
+// view sync, HUD, access) and model_ms (the model's steps alone). CDP's throttle slows the page's
+// main thread; a dedicated worker's thread is a separate target it does not reach.
 // Each run is made at each quality level (issue 12; the preference is set before the load) and
 // adds: quality, draw_calls and triangles (renderer.info, the most seen during the pour), and
 // stream_js_ms_median (the stream's own JS per frame, StreamMesh.sync, with
@@ -23,6 +29,11 @@ const qualities = (argv.find((a) => a.startsWith('--quality='))?.slice(10) ?? 'l
 // --viewport=WxH (default 1280x720): a small one shows how much of the JS time here is the CPU
 // rasterizer's threads competing with the page for this machine's cores
 const [vw, vh] = (argv.find((a) => a.startsWith('--viewport='))?.slice(11) ?? '1280x720').split('x').map(Number);
+const throttle = Number(argv.find((a) => a.startsWith('--cpu-throttle='))?.slice(15) ?? 3);
+if (!(throttle >= 1)) {
+  console.error(`bench-browser: --cpu-throttle: expected a number ≥ 1, got ${argv.find((a) => a.startsWith('--cpu-throttle='))?.slice(15)}`);
+  process.exit(2);
+}
 const log = (...a) => json || console.log(...a);
 
 requireChromium();
@@ -83,6 +94,16 @@ async function run(kind, quality) {
     await pourAndStir(page);
     const at90 = await page.evaluate(() => window.meniscus.stats());
     const rep90 = await page.evaluate(() => window.meniscus.report());
+    // the same again with the page's CPU throttled (the throttle holds across navigations)
+    const cdp = await page.context().newCDPSession(page);
+    await cdp.send('Emulation.setCPUThrottlingRate', { rate: throttle });
+    await page.goto(`${url}?autosave=off&frameclock=90`);
+    await page.waitForFunction(() => window.meniscus !== undefined);
+    await page.evaluate(() => window.meniscus.ready);
+    await page.waitForTimeout(1000);
+    await pourAndStir(page);
+    const slow = await page.evaluate(() => window.meniscus.stats());
+    await cdp.send('Emulation.setCPUThrottlingRate', { rate: 1 });
     // the stream at ~5000 particles in flight: the tap at 12 000 particles/s into the sink (the most ?stress allows)
     await page.goto(`${url}?stress=12000&autosave=off`);
     await page.waitForFunction(() => window.meniscus !== undefined);
@@ -118,6 +139,17 @@ async function run(kind, quality) {
       sim_js_ms_at_90hz_p95: +at90.js_ms_p95.toFixed(2),
       app_js_ms_at_90hz_median: +at90.view_ms_median.toFixed(2),
       world_step_ms_at_90hz_median: +rep90.diagnostics.step_ms_median.toFixed(2),
+      // per 90 Hz frame: the page's main thread and the model's share, unthrottled and throttled
+      model_thread: 'main',
+      main_js_ms_median: +at90.js_ms_median.toFixed(2),
+      main_js_ms_p95: +at90.js_ms_p95.toFixed(2),
+      model_ms_median: +at90.model_ms_median.toFixed(2),
+      model_ms_p95: +at90.model_ms_p95.toFixed(2),
+      cpu_throttle: throttle,
+      throttled_main_js_ms_median: +slow.js_ms_median.toFixed(2),
+      throttled_main_js_ms_p95: +slow.js_ms_p95.toFixed(2),
+      throttled_model_ms_median: +slow.model_ms_median.toFixed(2),
+      throttled_model_ms_p95: +slow.model_ms_p95.toFixed(2),
       frame_ms_median: +stats.frame_ms_median.toFixed(1),
       frame_ms_p95: +stats.frame_ms_p95.toFixed(1),
       fps_median: +(1000 / Math.max(1, stats.frame_ms_median)).toFixed(1),
@@ -172,13 +204,20 @@ for (const k of kinds) {
 }
 const out = {
   ...jsSize(),
-  targets: { sim_js_ms: 2, first_frame_ms: 2000, js_gzip_kB: 450, stream_js_ms: 1, high: { draw_calls: 150, triangles: 300_000 }, low: { draw_calls: 60, triangles: 100_000 } },
+  targets: {
+    main_js_ms: { median: 1.5, p95: 4 },
+    throttled_main_js_ms: { median: 5, p95: 11 },
+    throttled_model_ms: { median: 8 },
+    first_frame_since_navigation_ms: 1500,
+    js_gzip_kB: 400,
+  },
+  earlier_targets: { sim_js_ms: 2, first_frame_ms: 2000, js_gzip_kB: 450, stream_js_ms: 1, high: { draw_calls: 150, triangles: 300_000 }, low: { draw_calls: 60, triangles: 100_000 } },
   runs: results,
 };
 if (json) console.log(JSON.stringify(out, null, 2));
 else {
   console.log(`JS ${out.js_gzip_kB} kB gzipped (${out.js_gzip_with_iwer_kB} kB with IWER)`);
   for (const r of results) {
-    console.log(`${r.gl} (${r.quality}): ${r.renderer}\n  ${r.draw_calls} draw calls, ${r.triangles} triangles; stream JS ${r.stream_js_ms_median} ms at ${r.stream_particles} particles\n  sim+JS ${r.sim_js_ms_median} ms median, ${r.sim_js_ms_p95} ms p95 (app ${r.app_js_ms_median} ms + ${r.world_steps_per_frame_median} world steps of ${r.world_step_ms_median} ms); on a 90 Hz frame clock sim+JS ${r.sim_js_ms_at_90hz_median} ms median (app ${r.app_js_ms_at_90hz_median} ms), ${r.sim_js_ms_at_90hz_p95} ms p95; frame ${r.frame_ms_median} ms (${r.fps_median} fps, idle ${r.idle_fps} fps); first frame ${r.first_frame_since_navigation_ms} ms after navigation (${r.first_frame_ms} ms after the lab was built)`);
+    console.log(`${r.gl} (${r.quality}): ${r.renderer}\n  ${r.draw_calls} draw calls, ${r.triangles} triangles; stream JS ${r.stream_js_ms_median} ms at ${r.stream_particles} particles\n  sim+JS ${r.sim_js_ms_median} ms median, ${r.sim_js_ms_p95} ms p95 (app ${r.app_js_ms_median} ms + ${r.world_steps_per_frame_median} world steps of ${r.world_step_ms_median} ms); on a 90 Hz frame clock sim+JS ${r.sim_js_ms_at_90hz_median} ms median (app ${r.app_js_ms_at_90hz_median} ms), ${r.sim_js_ms_at_90hz_p95} ms p95; frame ${r.frame_ms_median} ms (${r.fps_median} fps, idle ${r.idle_fps} fps); first frame ${r.first_frame_since_navigation_ms} ms after navigation (${r.first_frame_ms} ms after the lab was built)\n  per 90 Hz frame: main thread ${r.main_js_ms_median} ms median, ${r.main_js_ms_p95} ms p95 (the model ${r.model_ms_median} / ${r.model_ms_p95} ms, on the ${r.model_thread} thread); CPU throttled ${r.cpu_throttle}×: main thread ${r.throttled_main_js_ms_median} / ${r.throttled_main_js_ms_p95} ms, the model ${r.throttled_model_ms_median} / ${r.throttled_model_ms_p95} ms`);
   }
 }

@@ -1,5 +1,6 @@
-// Rolling frame timings: sim+JS ms per frame (input, world.advance, view sync), and the
-// frame interval. Fixed-size rings, no allocation per frame.
+// Rolling frame timings: the main thread's JS ms per frame (input, the model's steps while it
+// runs in this thread, view sync, HUD, access), the model's share of it, and the frame
+// interval. Fixed-size rings, no allocation per frame.
 
 export class Ring {
   private readonly buf: Float64Array;
@@ -46,6 +47,8 @@ export class FrameStats {
     js_ms_p95: number;
     view_ms_median: number;
     view_ms_p95: number;
+    model_ms_median: number;
+    model_ms_p95: number;
     steps_per_frame_median: number;
     frame_ms_median: number;
     frame_ms_p95: number;
@@ -55,7 +58,12 @@ export class FrameStats {
     const js = this.js.values();
     const fr = this.frame.values();
     const vw = this.view.values();
+    // js and view are pushed together each frame, so the same index is the same frame: the
+    // model's time in that frame is what js has beyond the rest
+    const model = js.map((v, i) => v - vw[i]);
     return {
+      model_ms_median: quantile(model, 0.5),
+      model_ms_p95: quantile(model, 0.95),
       view_ms_median: quantile(vw, 0.5),
       view_ms_p95: quantile(vw, 0.95),
       steps_per_frame_median: quantile(this.steps.values(), 0.5),
