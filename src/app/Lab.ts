@@ -4,8 +4,10 @@
 //   back → view sync → render
 // on renderer.setAnimationLoop (so it follows the headset's display rate in XR while the
 // model steps at its own fixed dt through its one clock). Nothing here writes the world.
+// The composition root (src/app/labApp.ts) builds it, hands it the preferences the view and the
+// input follow, and attaches access through AccessPart; access sees the lab only as LabPorts
+// (src/app/labPorts.ts). What only tests read lives in the lazily loaded src/app/testHook.ts.
 
-import { Vector3 } from 'three';
 import { hexToLinear, SOLIDS, SYSTEM } from '../chem/index';
 import type { I18n } from '../i18n/index';
 import { type BenchLayout, benchModel, PARTICLE_CAPACITY, ROD_REST } from '../lab/bench-layout';
@@ -16,7 +18,6 @@ import { PLATE_HALF_WIDTH } from '../lab/solids-lab';
 import { hotplateMesh, setSolidCoating, setSolidSize, solidMesh } from '../view/solidsView';
 import { TOWEL_CAPACITY } from '../liquid/films/towel';
 import { setTowelWetness, towelMesh } from '../view/towelMesh';
-import type { LabReport } from '../lab/report';
 import { MAX_FRAME_DT } from '../liquid/clock';
 import { EMPTY_GLASS_M3 } from '../liquid/thresholds';
 import { COLOUR_CHANNELS } from '../liquid/mixing';
@@ -34,22 +35,18 @@ import { DesktopInput, type Opening } from '../input/DesktopInput';
 import { Grabbables } from '../input/Grabbables';
 import { OrbitCamera } from '../input/OrbitCamera';
 import { XRInput } from '../input/XRInput';
-import { handleCentre, XRTools } from '../input/XRTools';
-import { LabView } from '../view/LabView';
+import { XRTools } from '../input/XRTools';
+import type { ComfortSource } from '../input/benchHeight';
+import { LabView, type QualitySource } from '../view/LabView';
 import { bench, dropperBottle, glassRod, relabel, testTubeRack, washBottle } from '../view/props';
-import { Access } from './access';
 import { FrameStats } from './FrameStats';
 import { Hud } from './hud';
+import type { AccessPart, LabPorts } from './labPorts';
 import { ConfirmDialog } from './persist/ConfirmDialog';
-
-const _v = new Vec3();
-const _w = new Vec3();
-const _q = new Quat();
-
 
 /** the settings a hot plate's HUD button steps through, °C (null: off) */
 const HOTPLATE_STEPS: readonly (number | null)[] = [null, 100, 200, 300];
-export class Lab {
+export class Lab implements LabPorts {
   readonly model: LabModel;
   /** primary densities (per linear-RGB channel) of every primary: the bottles' colour dots and the particles' colours */
   private readonly od: Float32Array;
@@ -76,14 +73,14 @@ export class Lab {
   readonly desktop: DesktopInput;
   readonly xr: XRInput;
   readonly hud: Hud;
-  /** keyboard operation, the bench's parallel DOM, the live region, preferences, sound (issue 15) */
-  readonly access: Access;
+  /** keyboard operation, the bench's parallel DOM, the live region, preferences, sound: attached by the composition root */
+  private access: AccessPart | null = null;
   readonly stats = new FrameStats();
   private last = 0;
   private readonly startedAt = performance.now();
   private readonly openingsList: Opening[] = [];
   /** the burettes' stopcock handles (the mouse's, the controllers' and the hands') */
-  private readonly stopcocks: StopcockTarget[] = [];
+  readonly stopcocks: StopcockTarget[] = [];
   private firstFrame!: () => void;
   readonly firstFrameDone = new Promise<void>((r) => (this.firstFrame = r));
 
@@ -91,11 +88,13 @@ export class Lab {
     root: HTMLElement,
     readonly layout: BenchLayout,
     readonly i18n: I18n,
+    /** the learner's preferences the view (quality) and the VR rig (seated mode, bench height) follow */
+    prefs: QualitySource & ComfortSource,
     opts: { particles?: 'points' | 'instanced' } = {},
   ) {
     this.model = benchModel(layout);
     this.od = primaryDensities(this.model.primaries);
-    this.view = new LabView({ canvasParent: root, labOffset: LAB_OFFSET, particleCapacity: PARTICLE_CAPACITY, particleRenderer: opts.particles });
+    this.view = new LabView({ canvasParent: root, labOffset: LAB_OFFSET, particleCapacity: PARTICLE_CAPACITY, particleRenderer: opts.particles, quality: prefs });
     this.view.particles.setPrimaryDensities(this.od, COLOUR_CHANNELS);
     this.grabbables = new Grabbables(this.model);
     this.buildScene();
@@ -104,7 +103,7 @@ export class Lab {
     const funnel = this.model.funnels.length > 0 && this.model.burettes.size > 0;
     const orbit = new OrbitCamera(this.view.camera, { x: LAB_OFFSET.x + 0.1, y: LAB_OFFSET.y + (funnel ? 0.45 : this.model.burettes.size ? 0.32 : 0.05), z: LAB_OFFSET.z }, funnel ? 1.35 : 1.05);
     const actions = {
-      drop: (id: string) => this.drop(id),
+      drop: (id: string) => this.model.drop(id),
       squeeze: (id: string, on: boolean) => void this.model.setSqueezing(id, on),
       toggleFaucet: () => this.toggleFaucet(),
       reset: () => this.reset(),
@@ -114,7 +113,7 @@ export class Lab {
     this.hud = new Hud(root, actions, i18n);
     i18n.onChange(() => this.relabel());
     this.desktop = new DesktopInput(this.view, this.grabbables, orbit, actions, () => this.openings());
-    this.xr = new XRInput(this.view.renderer.xr, this.grabbables, actions, LAB_OFFSET, this.view.scene);
+    this.xr = new XRInput(this.view.renderer.xr, this.grabbables, actions, LAB_OFFSET, this.view.scene, prefs);
     this.xr.tools = new XRTools({
       stopcocks: this.stopcocks,
       openOf: (id) => this.model.burettes.get(id)?.open ?? 0,
@@ -126,9 +125,8 @@ export class Lab {
       setSuction: (id, mode) => void this.model.setSuction(id, mode),
       invert: (id) => this.model.invert(id),
     });
-    this.access = new Access(this, root);
     this.view.renderer.xr.addEventListener('sessionstart', () => {
-      this.access.keyboard.setDown();
+      this.access?.setDown();
       this.desktop.release();
       this.desktop.enabled = false;
       // the headset's system menu or a blur (issue 12): whatever the hands hold is set down upright, the lab kept
@@ -141,7 +139,7 @@ export class Lab {
     // the model stops with the frames and goes on where it was (one frame advances it MAX_FRAME_DT at most)
     document.addEventListener('visibilitychange', () => {
       if (document.visibilityState !== 'hidden') return;
-      this.access.keyboard.setDown();
+      this.access?.setDown();
       this.desktop.release();
       this.xr.releaseAll();
     });
@@ -154,6 +152,11 @@ export class Lab {
 
   get world(): LiquidWorld {
     return this.model.world;
+  }
+
+  /** Access joins the frame (its keyboard pose, focus ring and live region) and the releases. */
+  attach(access: AccessPart): void {
+    this.access = access;
   }
 
   private buildScene(): void {
@@ -203,11 +206,6 @@ export class Lab {
       this.instrumentsView = new InstrumentsView({ instruments: inst, glassPoint: (id, l, out) => world.hasContainer(id) && !!world.container(id).toWorld(l, out) });
       v.addStatic(this.instrumentsView.group);
       const m = this.model;
-      const buffer = (glass: string | null) => {
-        const parts = this.layout.containers.find((c) => c.id === glass)?.parts ?? [];
-        const std = parts.length === 1 ? /^buffer-(\d+\.\d+)$/.exec(parts[0].solution) : null;
-        return std ? Number(std[1]) : null;
-      };
       new InstrumentControl(v.domElement, v.camera, this.instrumentsView.targets, {
         glassAt: (x, y) => {
           const r = v.domElement.getBoundingClientRect();
@@ -217,7 +215,7 @@ export class Lab {
         probeIn: (id) => (inst.meters.get(id) ?? inst.thermometers.get(id))?.in ?? null,
         setProbe: (id, glass) => void m.setProbe(id, glass),
         calibrate: (id) => {
-          const b = buffer(inst.meters.get(id)?.in ?? null);
+          const b = this.bufferOf(inst.meters.get(id)?.in ?? null);
           if (b !== null) m.calibrateMeter(id, b);
         },
         dip: (id, glass) => void m.dip(id, glass),
@@ -327,13 +325,16 @@ export class Lab {
     return list;
   }
 
-  private drop(id: string): void {
-    this.model.drop(id);
+  /** The pH of the standard buffer a glass holds alone (its only part is `buffer-N.NN`), or null. */
+  bufferOf(glass: string | null): number | null {
+    const parts = this.layout.containers.find((c) => c.id === glass)?.parts ?? [];
+    const std = parts.length === 1 ? /^buffer-(\d+\.\d+)$/.exec(parts[0].solution) : null;
+    return std ? Number(std[1]) : null;
   }
 
-  /** Runs the tap at `perSecond` particles/s into the sink (the particle-rendering bench). */
-  stressFaucet(perSecond: number): void {
-    this.model.setTap(perSecond > 0, perSecond * this.world.particleVolume);
+  /** The object the mouse or a VR hand holds, or null. */
+  heldId(): string | null {
+    return this.desktop.held?.id ?? this.xr.hands.find((h) => h.held)?.held?.id ?? null;
   }
 
   /** Turns the tap on or off, reading its state from the model (so a restored lab toggles right). */
@@ -366,7 +367,7 @@ export class Lab {
   }
 
   private releaseInputs(): void {
-    this.access.keyboard.release();
+    this.access?.release();
     this.desktop.release();
     this.xr.releaseAll();
   }
@@ -402,7 +403,7 @@ export class Lab {
     const t0 = performance.now();
     if (this.view.renderer.xr.isPresenting) this.xr.update();
     else this.desktop.update(Math.min(dt, MAX_FRAME_DT));
-    this.access.frame(Math.min(dt, MAX_FRAME_DT), dt);
+    this.access?.frame(Math.min(dt, MAX_FRAME_DT), dt);
     const a0 = performance.now();
     this.stats.steps.push(this.model.advance(dt, this.timeScale));
     this.grabbables.syncFrom();
@@ -436,7 +437,7 @@ export class Lab {
   }
 
   private updateHud(): void {
-    const id = this.desktop.held?.id ?? this.xr.hands.find((h) => h.held)?.held?.id ?? this.access.focusedId ?? this.desktop.hovered;
+    const id = this.heldId() ?? this.access?.focusedId ?? this.desktop.hovered;
     const g = id ? this.grabbables.get(id) : undefined;
     const t = this.i18n.t;
     if (!g) this.hud.setInfo('');
@@ -455,33 +456,5 @@ export class Lab {
         t('app.frameTime', { js: s.js_ms_median.toFixed(2), p95: s.js_ms_p95.toFixed(2), frame: s.frame_ms_median.toFixed(1), fps: (1000 / Math.max(1, s.frame_ms_median)).toFixed(0), particles: this.world.particles.count }),
       );
     }
-  }
-
-  /** The model's typed report: liquid, vortex, colour mass and chemistry per container. */
-  report(): LabReport {
-    return this.model.report();
-  }
-
-  /** Grab-point pose helpers for tests and HUD anchors: a model point to client pixels. */
-  clientPoint(id: string, dy = 0): { x: number; y: number } | null {
-    const g = this.grabbables.get(id);
-    if (!g) return null;
-    g.orientation.rotate(_w.set(0, dy, 0), _v).add(g.position);
-    return this.view.toClient(_v.x, _v.y, _v.z);
-  }
-
-  /** A burette's stopcock handle in scene coordinates (m), or null. */
-  stopcockHandle(id: string): { x: number; y: number; z: number } | null {
-    const t = this.stopcocks.find((s) => s.id === id);
-    if (!t) return null;
-    const p = handleCentre(t.handle, new Vector3());
-    return { x: p.x, y: p.y, z: p.z };
-  }
-
-  worldPoint(id: string, dy = 0): { x: number; y: number; z: number } | null {
-    const g = this.grabbables.get(id);
-    if (!g) return null;
-    _q.copy(g.orientation).rotate(_w.set(0, dy, 0), _v).add(g.position);
-    return { x: _v.x + LAB_OFFSET.x, y: _v.y + LAB_OFFSET.y, z: _v.z + LAB_OFFSET.z };
   }
 }

@@ -34,7 +34,7 @@ export class LessonUI {
   onRestart: (() => void) | null = null;
 
   constructor(
-    private readonly lab: Lab,
+    private readonly lab: Pick<Lab, 'hud' | 'nameOf' | 'view' | 'xr' | 'resetNow'>,
     readonly session: LessonSession,
     private readonly i18n: I18n,
     parent: HTMLElement,

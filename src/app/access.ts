@@ -5,7 +5,8 @@
 // the preferences dialog and its effects (shortcuts, HUD readouts, high contrast, reduced
 // motion — in the page and in the 3-D view, src/app/viewPrefs.ts — the language), the same
 // preferences in VR (src/app/vrPreferences.ts), and the sound. Everything reads the model's report and writes only
-// through its inputs (via Grabbables and the lab's actions).
+// through its inputs (via Grabbables and the lab's actions). It sees the running lab only through
+// LabPorts (src/app/labPorts.ts) and the preferences store it is handed by the composition root.
 
 import type { Grabbable } from '../input/Grabbables';
 import { KeyboardInput } from '../input/KeyboardInput';
@@ -14,17 +15,18 @@ import { colourWords } from '../ui/colourNames';
 import { LANGUAGES } from '../i18n/index';
 import { SINK } from '../lab/layout';
 import type { LabReport } from '../lab/report';
+import type { PreferencesStore } from './preferences';
 import { type BenchList, mountBenchList } from '../ui/BenchList';
 import { containerContents, containerState, ReportWatcher, solidState } from '../ui/describe';
 import { type FocusRing, mountFocusRing } from '../ui/FocusRing';
 import { type LiveRegion, mountLiveRegion } from '../ui/LiveRegion';
 import { mountPreferencesDialog, type PreferencesDialog } from '../ui/PreferencesDialog';
-import type { Lab } from './Lab';
-import { BENCH_HEIGHT, type PreferencesStore, preferences, QUALITY_LEVELS } from './preferences';
+import type { AccessPart, LabPorts } from './labPorts';
+import { clientPoint } from './objectPoints';
+import { BENCH_HEIGHT, QUALITY_LEVELS } from './preferences';
 import { LabSound } from './sound/LabSound';
 import { ViewPrefs } from './viewPrefs';
 import { VrPreferences } from './vrPreferences';
-import { installAccessHook } from './accessHook';
 
 /** where the app keeps the language it starts in (src/app/labApp.ts, after ?lang and the LMS's) */
 const START_LANGUAGE_KEY = 'meniscus.lang';
@@ -42,7 +44,7 @@ function keepStartLanguage(lang: string | null): void {
 /** how often the report is read for the live region and the labels, s (wall clock) */
 const DESCRIBE_EVERY_S = 0.25;
 
-export class Access {
+export class Access implements AccessPart {
   readonly keyboard: KeyboardInput;
   /** P, K, M, U, G: the pH meter, its calibration, the readings, the strips, the thermometer */
   readonly instrumentKeys: InstrumentKeys;
@@ -56,7 +58,6 @@ export class Access {
   readonly vrPrefs: VrPreferences;
   private readonly ring: FocusRing;
   private readonly watcher: ReportWatcher;
-  private readonly prefs: PreferencesStore;
   private since = 0;
   private report: LabReport | null = null;
   private readonly drops = new Map<string, { n: number; mL: number }>();
@@ -64,10 +65,10 @@ export class Access {
   private readonly stopcocks = new Map<string, number>();
 
   constructor(
-    private readonly lab: Lab,
+    private readonly lab: LabPorts,
     root: HTMLElement,
+    private readonly prefs: PreferencesStore,
   ) {
-    this.prefs = preferences();
     const t = lab.i18n.t;
     this.live = mountLiveRegion(root);
     this.ring = mountFocusRing(root);
@@ -97,20 +98,16 @@ export class Access {
       strips: () => inst.strips.keys().next().value ?? null,
       probeIn: (id) => (inst.meters.get(id) ?? inst.thermometers.get(id))?.in ?? null,
       setProbe: (id, glass) => lab.model.setProbe(id, glass),
-      bufferOf: (glass) => {
-        const parts = lab.layout.containers.find((c) => c.id === glass)?.parts ?? [];
-        const std = parts.length === 1 ? /^buffer-(\d+\.\d+)$/.exec(parts[0].solution) : null;
-        return std ? Number(std[1]) : null;
-      },
+      bufferOf: (glass) => lab.bufferOf(glass),
       calibrate: (id, b) => lab.model.calibrateMeter(id, b),
       dip: (id, glass) => lab.model.dip(id, glass),
       meterReading: (id) => {
-        const m = lab.report().instruments?.ph_meters[id];
+        const m = lab.model.report().instruments?.ph_meters[id];
         return m ? { pH: m.pH, calibrated: m.calibrated } : null;
       },
-      temperature: (id) => lab.report().instruments?.thermometers[id]?.temperature_C ?? null,
+      temperature: (id) => lab.model.report().instruments?.thermometers[id]?.temperature_C ?? null,
       strip: (id) => {
-        const s = lab.report().instruments?.ph_strips[id];
+        const s = lab.model.report().instruments?.ph_strips[id];
         return s ? { colour: colourWords(s.color, t), chart_pH: s.chart_pH } : null;
       },
       say: (text, key) => this.live.say(text, key),
@@ -152,11 +149,10 @@ export class Access {
     });
     lab.hud.addButton('hud.button.preferences', 'preferences', () => this.prefsDialog.open());
     this.sound = new LabSound(this.prefs);
-    this.viewPrefs = new ViewPrefs(lab, this.prefs);
-    this.vrPrefs = new VrPreferences(lab, this.prefs, lab.i18n);
+    this.viewPrefs = new ViewPrefs(lab.view, this.prefs);
+    this.vrPrefs = new VrPreferences(lab.view, this.prefs, lab.i18n);
     // the controller ray's trigger: the preferences first; the lesson board chains after (LessonUI)
     lab.xr.pointer = (o, d) => this.vrPrefs.point(o, d);
-    installAccessHook(lab, this.viewPrefs, this.vrPrefs);
     const apply = () => {
       const p = this.prefs.get();
       lab.desktop.shortcuts = p.shortcuts;
@@ -217,7 +213,7 @@ export class Access {
   /** The scene summary: what is where, left to right, and what each glass holds; the tap. */
   summary(): string {
     const t = this.lab.i18n.t;
-    this.report = this.lab.report();
+    this.report = this.lab.model.report();
     const items = [...this.lab.grabbables.all()].sort((a, b) => a.position.x - b.position.x || a.position.z - b.position.z).map((g) => this.label(g.id));
     return [t('a11y.summaryIntro', { n: items.length }), items.join('; '), t(this.lab.model.tapOn ? 'a11y.tapOn' : 'a11y.tapOff')].join(' ');
   }
@@ -230,18 +226,18 @@ export class Access {
       this.stopcocks.set(id, b.open);
     }
     const id = this.keyboard.held?.id ?? this.bench.focused;
-    this.viewPrefs.frame(this.lab.desktop.held?.id ?? this.lab.xr.hands.find((h) => h.held)?.held?.id ?? id);
+    this.viewPrefs.frame(this.lab.heldId() ?? id);
     const g = id ? this.lab.grabbables.get(id) : undefined;
     if (g) {
       const h = g.kind === 'container' ? g.grabHeight / 0.6 : g.kind === 'rod' ? 0.25 : g.grabHeight * 1.6;
-      const bottom = this.lab.clientPoint(g.id, 0);
-      const top = this.lab.clientPoint(g.id, h);
+      const bottom = clientPoint(this.lab.grabbables, this.lab.view, g.id, 0);
+      const top = clientPoint(this.lab.grabbables, this.lab.view, g.id, h);
       if (bottom && top) this.ring.place(bottom, top);
     } else this.ring.hide();
     this.since += realDt;
     if (this.since < DESCRIBE_EVERY_S) return;
     this.since = 0;
-    const r = this.lab.report();
+    const r = this.lab.model.report();
     if (this.report && r.time_s < this.report.time_s) this.drops.clear();
     this.report = r;
     for (const m of this.watcher.update(r)) this.live.say(m.text, m.key);
@@ -252,5 +248,13 @@ export class Access {
   /** What the keyboard holds or the bench list has focused (for the HUD readout). */
   get focusedId(): string | null {
     return this.keyboard.held?.id ?? this.bench.focused;
+  }
+
+  setDown(): void {
+    this.keyboard.setDown();
+  }
+
+  release(): void {
+    this.keyboard.release();
   }
 }

@@ -2,9 +2,10 @@
 // window.meniscus (src/app/testHook.ts): the waves a glass's surface mesh draws against the
 // model's, the high-contrast outlines shown, and the VR preferences panel's state and button
 // points. Every getter returns plain JSON; nothing here writes the model or the preferences.
+// Test-only, installed with window.meniscus by the lazily loaded test hook.
 
 import type { Mesh, ShaderMaterial } from 'three';
-import type { Lab } from './Lab';
+import type { LabView } from '../view/LabView';
 import type { VrPreferences } from './vrPreferences';
 import type { ViewPrefs } from './viewPrefs';
 
@@ -23,10 +24,10 @@ declare global {
   }
 }
 
-export function installAccessHook(lab: Lab, view: ViewPrefs, vr: VrPreferences): void {
+export function installAccessHook(labView: Pick<LabView, 'containers'>, view: ViewPrefs, vr: VrPreferences): void {
   const hook: AccessHook = {
     surface(id) {
-      const m = lab.view.containers.get(id);
+      const m = labView.containers.get(id);
       if (!m) return null;
       const mesh = m.group.children.find((c) => (c as Mesh).isMesh && ((c as Mesh).material as ShaderMaterial).uniforms?.uHeights) as Mesh<never, ShaderMaterial> | undefined;
       const data = mesh?.material.uniforms.uHeights.value?.image?.data as Float32Array | undefined;

@@ -7,15 +7,21 @@
 // (the same fixed steps: a test's slow pipette delivery on a loaded machine).
 // `?replay=N` (1–8, lessons only) drives the model with the lesson's own script (the same
 // ScriptDriver as `meniscus lesson`) at N× lab speed — the browser tests' play-through.
+// This is the composition root: the one place the lab's parts are built and wired. The Lab
+// (model, view, input, HUD, the frame loop) gets the preferences store for its view and input;
+// Access gets the lab as LabPorts and the store, and joins the lab's frame through AccessPart;
+// the lesson session and its panels come last. No part builds another or holds another's class.
 
 import { createI18n, type I18n, type Language, pickLanguage } from '../i18n/index';
 import { freeBench } from '../lab/bench-layout';
 import { LessonSession, lessonLayout, lessonScript, Notebook } from '../lesson/index';
 import type { KeyValueStore } from '../storage/kv';
+import { Access } from './access';
 import { Lab } from './Lab';
 import { findLesson } from './lessons';
 import { LessonUI } from './LessonUI';
 import type { LmsLink } from './lmsLink';
+import { preferences } from './preferences';
 import { keepProgress, type LessonProgress, loadProgress, ScopedKV } from './progress';
 
 const LANG_KEY = 'meniscus.lang';
@@ -84,6 +90,8 @@ export interface LabAppOptions {
 
 export interface LabApp {
   lab: Lab;
+  /** keyboard operation, the bench list, the live region, the preferences dialog and sound */
+  access: Access;
   session: LessonSession;
   ui: LessonUI;
   i18n: I18n;
@@ -107,7 +115,10 @@ export async function createLabApp(root: HTMLElement, opts: LabAppOptions): Prom
   const notebook = progress?.notebook ?? new Notebook();
   const player = progress?.player ?? null;
   const layout = lesson && player ? lessonLayout(lesson, player.unknowns) : freeBench();
-  const lab = new Lab(root, layout, i18n, { particles: opts.particles });
+  const prefs = preferences();
+  const lab = new Lab(root, layout, i18n, prefs, { particles: opts.particles });
+  const access = new Access(lab, root, prefs);
+  lab.attach(access);
   lab.timeScale = p.speed;
   if (lesson && player && replaying) {
     lab.model.drive(lessonScript(lesson, player.unknowns, lab.model.dt));
@@ -115,7 +126,7 @@ export async function createLabApp(root: HTMLElement, opts: LabAppOptions): Prom
   }
   const session = new LessonSession(lab.model, lesson, { notebook, ...(player ? { player } : {}) });
   const ui = new LessonUI(lab, session, i18n, root, { onLanguage: saveLanguage, ...(opts.showSeed ? { learnerId: opts.seed } : {}) });
-  return { lab, session, ui, i18n, replaying, scoped, progress };
+  return { lab, access, session, ui, i18n, replaying, scoped, progress };
 }
 
 export { keepProgress };

@@ -5,6 +5,14 @@
 
 import type { Language } from '../i18n/index';
 import type { LessonPlayer } from '../lesson/LessonPlayer';
+import type { KeyValueStore } from '../storage/kv';
+
+/** What the app lends an LMS link: the storage, and the notices it may show the learner. */
+export interface LmsHooks {
+  kv: KeyValueStore;
+  /** a message for the learner in one notice slot: an i18n key (with values), or null to clear it */
+  notify(slot: 'lms' | 'lms-moveon' | 'lms-rejected', key: string | null, values?: Record<string, string | number>): void;
+}
 
 export interface LmsLink {
   readonly kind: 'cmi5' | 'scorm12';

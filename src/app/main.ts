@@ -2,23 +2,24 @@
 // (?xr=emulate, before the VR button is made), boot the LMS layer when an LMS launched the page
 // (cmi5 parameters or ?lms=scorm12: a dynamic import, so the plain lab never loads it), pick the
 // learner's seed (the LMS's learner, ?seed=, or this browser's id), build the lab with the
-// learner's progress, start the loop, and install the read-only test hook. No inline scripts,
-// no eval: runs under a strict CSP.
+// learner's progress (src/app/labApp.ts, the composition root), and start the loop. The test
+// tools are imported only when asked: the read-only hooks (src/app/testHook.ts) under ?ea, ?fuzz
+// or an automated browser (navigator.webdriver: the browser tests and bench scripts), the
+// fuzzers and invariant checks (src/app/fuzz) under ?fuzz or ?ea; so none of them is in the
+// first-load bundle. No inline scripts, no eval: runs under a strict CSP.
 
 import './style.css';
 import { vrButton } from '../input/vrButton';
 import { browserStore } from '../storage/kv';
 import { watchContextLoss } from './faults/contextLoss';
 import { Notices } from './faults/notice';
-import { installHardening } from './fuzz/index';
-import { installListenerCount } from './fuzz/listenerCount';
 import { createLabApp, keepProgress, pageI18n } from './labApp';
 import { browserLearnerId } from './learner';
 import { parseLearnerParams } from './learnerParams';
 import type { LmsLink } from './lmsLink';
 import { parseParams } from './params';
 import { installPersistence } from './persist/index';
-import { installHook } from './testHook';
+import { clientPoint, worldPoint } from './objectPoints';
 
 async function boot(): Promise<void> {
   const params = parseParams(location.search);
@@ -26,7 +27,9 @@ async function boot(): Promise<void> {
   // outside the fuzzer ?seed= is the learner's (checked by parseLearnerParams), not the fuzzer's number
   for (const w of params.warnings) if (params.fuzz || !w.startsWith('?seed:')) console.warn(`ignored URL parameter ${w}`);
   for (const w of learner.warnings) console.warn(`ignored URL parameter ${w}`);
-  if (params.ea) installListenerCount();
+  // started now, so the download overlaps the build; awaited before the first frame
+  const testHook = params.ea || params.fuzz || navigator.webdriver === true ? import('./testHook') : null;
+  if (params.ea) (await import('./fuzz/listenerCount')).installListenerCount();
   let xrDevice: unknown = null;
   if (params.xrEmulate) {
     const { XRDevice, metaQuest3 } = await import('iwer');
@@ -54,9 +57,20 @@ async function boot(): Promise<void> {
   const save = !params.noAutosave && !params.fuzz;
   const seed = link?.seed ?? learner.seed ?? (await browserLearnerId(kv));
   const root = document.getElementById('app')!;
-  const { lab, session, ui, replaying, scoped, progress } = await createLabApp(root, { particles: params.particles, search: location.search, seed, showSeed: !link, link, kv, save });
+  const { lab, access, session, ui, replaying, scoped, progress } = await createLabApp(root, { particles: params.particles, search: location.search, seed, showSeed: !link, link, kv, save });
   lab.frameClock_Hz = params.frameClock;
-  if (params.fuzz || params.ea) installHardening(lab, { ...params, xrDevice });
+  if (params.fuzz || params.ea) {
+    const { installHardening } = await import('./fuzz/index');
+    const hardened = {
+      model: lab.model,
+      view: lab.view,
+      grabbables: lab.grabbables,
+      hud: lab.hud,
+      clientPoint: (id: string, dy?: number) => clientPoint(lab.grabbables, lab.view, id, dy),
+      worldPoint: (id: string, dy?: number) => worldPoint(lab.grabbables, id, dy),
+    };
+    installHardening(hardened, { ...params, xrDevice });
+  }
   const notices = new Notices(root);
   notify = (slot, key, values) => {
     notices.set(slot, key ? lab.i18n.t(key, values) : null);
@@ -87,10 +101,11 @@ async function boot(): Promise<void> {
       });
     });
   }
-  if (params.stress > 0) lab.stressFaucet(params.stress);
+  // the particle-rendering bench: the tap runs at ?stress particles/s into the sink
+  if (params.stress > 0) lab.model.setTap(true, params.stress * lab.world.particleVolume);
   lab.hud.toolbar.appendChild(vrButton(lab.view.renderer, () => undefined, lab.i18n));
   if (params.perf) lab.hud.toggleFrameTime();
-  installHook(lab, lab.firstFrameDone, xrDevice, session, ui);
+  if (testHook) (await testHook).installHooks({ lab, access, session, ui, xrDevice });
   await persisted; // the saved lab is back before the first frame
   lab.start();
 }

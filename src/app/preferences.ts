@@ -3,16 +3,18 @@
 // high-contrast outlines, the single-key shortcuts, the HUD readouts, seated VR and the bench
 // height, the quality level. The defaults follow prefers-reduced-motion and prefers-contrast.
 // A lesson may lock a field (lock(): not saved, the learner's own choice comes back after it).
-// Other parts of the app (the VR comfort and quality work, issue 12) read and write seatedVR,
-// benchHeight_m and quality here; the preferences dialog (src/ui/PreferencesDialog.ts) shows them.
+// The app hands this store to the view (quality) and the input (seated mode, bench height) as
+// their own narrow interfaces, so those layers never import it; the preferences dialog
+// (src/ui/PreferencesDialog.ts) shows every field.
 
 import { z } from 'zod';
+import { BENCH_HEIGHT } from '../input/benchHeight';
 
 export const QUALITY_LEVELS = ['auto', 'low', 'medium', 'high'] as const;
 export type Quality = (typeof QUALITY_LEVELS)[number];
 
-/** the bench top's height above the floor, m (the lab's own is 0.9) */
-export const BENCH_HEIGHT = { min: 0.6, max: 1.2, default: 0.9 } as const;
+/** the bench top's height above the floor, m: the range the VR rig can fit (src/input/benchHeight.ts) */
+export { BENCH_HEIGHT };
 
 export const PreferencesSchema = z.object({
   /** the UI language; null: from the URL, the LMS or the browser */

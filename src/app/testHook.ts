@@ -1,15 +1,24 @@
 // window.meniscus: a read-only hook for tests and tools. Every getter returns a copy (plain
 // JSON); nothing here can write into the model. The emulated XR device is exposed only with
-// ?xr=emulate, so tests can drive its controllers.
+// ?xr=emulate, so tests can drive its controllers. Beside it, window.meniscusAccess
+// (src/app/accessHook.ts) for the accessibility tests.
+// Test-only: main.ts loads this module with import() only under ?ea, ?fuzz or an automated
+// browser (navigator.webdriver, as the browser tests and the bench scripts drive it), and
+// installs it before the first frame, so `meniscus.ready` still resolves after it is there. It
+// is never part of the first-load bundle.
 
 import { Vector3 } from 'three';
 import { LAB_OFFSET } from '../lab/layout';
 import type { LabReport } from '../lab/report';
 import { Vec3 } from '../liquid/math/vec3';
 import { grabPoint } from '../input/Grabbables';
+import { handleCentre } from '../input/XRTools';
 import type { LessonSession } from '../lesson/index';
+import type { Access } from './access';
+import { installAccessHook } from './accessHook';
 import type { Lab } from './Lab';
 import type { LessonUI } from './LessonUI';
+import { clientPoint, worldPoint } from './objectPoints';
 
 export interface MeniscusHook {
   readonly ready: Promise<void>;
@@ -88,42 +97,57 @@ declare global {
   }
 }
 
-export function installHook(lab: Lab | null, ready: Promise<void>, xrDevice: unknown, session: LessonSession | null = null, ui: LessonUI | null = null): void {
+/** The parts the hooks read, as the composition root built them. */
+export interface HookedApp {
+  lab: Lab;
+  access: Access;
+  session: LessonSession | null;
+  ui: LessonUI | null;
+  xrDevice: unknown;
+}
+
+/** Installs window.meniscus and window.meniscusAccess; `ready` resolves after the first frame. */
+export function installHooks(app: HookedApp): void {
+  installHook(app);
+  installAccessHook(app.lab.view, app.access.viewPrefs, app.access.vrPrefs);
+}
+
+function installHook({ lab, access, session, ui, xrDevice }: HookedApp): void {
   const hook: MeniscusHook = {
-    ready,
-    report: () => lab!.report(),
-    stats: () => lab!.stats.summary(),
+    ready: lab.firstFrameDone,
+    report: () => lab.model.report(),
+    stats: () => lab.stats.summary(),
     renderer: () => rendererName(lab),
-    clientPoint: (id, dy = 0) => lab!.clientPoint(String(id), Number(dy) || 0),
-    worldPoint: (id, dy = 0) => lab!.worldPoint(String(id), Number(dy) || 0),
-    clientOf: (x, y, z) => lab!.view.toClient(Number(x), Number(y), Number(z)),
+    clientPoint: (id, dy = 0) => clientPoint(lab.grabbables, lab.view, String(id), Number(dy) || 0),
+    worldPoint: (id, dy = 0) => worldPoint(lab.grabbables, String(id), Number(dy) || 0),
+    clientOf: (x, y, z) => lab.view.toClient(Number(x), Number(y), Number(z)),
     xrHands: () =>
-      lab!.xr.hands.map((h) => {
+      lab.xr.hands.map((h) => {
         const p = h.space.getWorldPosition(new Vector3());
-        const r = lab!.xr.reachOf(h.index, new Vector3());
-        return { handedness: h.handedness, position: { x: p.x, y: p.y, z: p.z }, reach: { x: r.x, y: r.y, z: r.z }, held: h.held?.id ?? null, turning: lab!.xr.tools?.turningId(h.index) ?? null };
+        const r = lab.xr.reachOf(h.index, new Vector3());
+        return { handedness: h.handedness, position: { x: p.x, y: p.y, z: p.z }, reach: { x: r.x, y: r.y, z: r.z }, held: h.held?.id ?? null, turning: lab.xr.tools?.turningId(h.index) ?? null };
       }),
-    tools: () => toolsState(lab!),
+    tools: () => toolsState(lab),
     vortex: (id) => {
-      const c = lab!.report().containers[String(id)];
+      const c = lab.model.report().containers[String(id)];
       return c ? { ...c.vortex } : null;
     },
-    held: () => lab!.access.keyboard.held?.id ?? lab!.desktop.held?.id ?? lab!.xr.hands.find((h) => h.held)?.held?.id ?? null,
-    particles: () => lab!.world.particles.count,
-    stream: (max = 400) => streamState(lab!, Math.max(0, Math.min(5000, Number(max) || 0))),
-    xrPresenting: () => lab!.view.renderer.xr.isPresenting,
-    wet: (show) => wetState(lab!, show),
-    xrPresence: () => presence(lab!),
+    held: () => access.keyboard.held?.id ?? lab.heldId(),
+    particles: () => lab.world.particles.count,
+    stream: (max = 400) => streamState(lab, Math.max(0, Math.min(5000, Number(max) || 0))),
+    xrPresenting: () => lab.view.renderer.xr.isPresenting,
+    wet: (show) => wetState(lab, show),
+    xrPresence: () => presence(lab),
     quality: () => {
-      const v = lab!.view;
+      const v = lab.view;
       const r = v.renderer.info.render;
       return { level: v.quality, auto: v.qualityAuto, draw_calls: r.calls, triangles: r.triangles, programs: v.renderer.info.programs?.length ?? 0, environment: v.scene.environment !== null, refraction: v.backdrop.enabled };
     },
     lesson: () => (session?.player ? JSON.parse(JSON.stringify(session.player.state)) : null),
     notebook: () => JSON.parse(JSON.stringify(session?.notebook.entries ?? [])),
     board: () => ui?.boardState() ?? null,
-    language: () => lab!.i18n.language,
-    scripted: () => lab!.model.driving,
+    language: () => lab.i18n.language,
+    scripted: () => lab.model.driving,
     xrDevice: xrDevice ?? undefined,
   };
   Object.defineProperty(window, 'meniscus', { value: Object.freeze(hook), writable: false, configurable: false });
@@ -161,7 +185,8 @@ function presence(lab: Lab): ReturnType<MeniscusHook['xrPresence']> {
 function toolsState(lab: Lab): ReturnType<MeniscusHook['tools']> {
   const stopcocks: ReturnType<MeniscusHook['tools']>['stopcocks'] = {};
   for (const [id, b] of lab.model.burettes) {
-    const h = lab.stopcockHandle(id);
+    const t = lab.stopcocks.find((s) => s.id === id);
+    const h = t ? handleCentre(t.handle, new Vector3()) : null;
     stopcocks[id] = { open: b.open, drops: b.drops, handle: h ? { x: h.x, y: h.y, z: h.z } : null };
   }
   const pipettes: Record<string, { mode: string }> = {};
@@ -227,8 +252,8 @@ function streamState(lab: Lab, max: number): ReturnType<MeniscusHook['stream']> 
   return { flows_mL_s: flows, drawn: v.particles.drawn, splashes: v.splashes.started, wet_mL: (v.wet?.deposited ?? 0) * 1e6, js_ms_median: t.median, js_ms_p95: t.p95, points };
 }
 
-function rendererName(lab: Lab | null): string {
-  const gl = lab?.view.renderer.getContext();
+function rendererName(lab: Lab): string {
+  const gl = lab.view.renderer.getContext();
   if (!gl) return 'none';
   const ext = gl.getExtension('WEBGL_debug_renderer_info');
   return String(ext ? gl.getParameter(ext.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER));

@@ -8,7 +8,7 @@
 import { type Camera, Vector3 } from 'three';
 import { Outlines } from '../view/Outlines';
 import { REDUCED_MOTION_WAVE_SCALE, viewComfort } from '../view/viewComfort';
-import type { Lab } from './Lab';
+import type { LabView } from '../view/LabView';
 import type { PreferencesStore } from './preferences';
 
 const _eye = new Vector3();
@@ -17,7 +17,7 @@ export class ViewPrefs {
   readonly outlines = new Outlines();
 
   constructor(
-    private readonly lab: Lab,
+    private readonly view: Pick<LabView, 'renderer' | 'camera' | 'containers' | 'props'>,
     store: PreferencesStore,
   ) {
     const apply = () => {
@@ -31,7 +31,7 @@ export class ViewPrefs {
 
   /** Per frame, before the render: the outlines face the eye; `focused` is the held or focused object. */
   frame(focused: string | null): void {
-    const v = this.lab.view;
+    const v = this.view;
     const cam: Camera = v.renderer.xr.isPresenting ? v.renderer.xr.getCamera() : v.camera;
     cam.getWorldPosition(_eye);
     this.outlines.update(v.containers, _eye, focused);

@@ -12,7 +12,7 @@ import { Vector3 } from 'three';
 import type { I18n } from '../i18n/index';
 import { LAB_OFFSET } from '../lab/layout';
 import { type BoardRow, ButtonBoard } from '../view/ButtonBoard';
-import type { Lab } from './Lab';
+import type { LabView } from '../view/LabView';
 import { LANGUAGES } from '../i18n/index';
 import { BENCH_HEIGHT, type PreferenceKey, type PreferencesStore, QUALITY_LEVELS } from './preferences';
 
@@ -32,7 +32,7 @@ export class VrPreferences {
   isOpen = false;
 
   constructor(
-    lab: Lab,
+    view: Pick<LabView, 'scene' | 'renderer'>,
     private readonly store: PreferencesStore,
     private readonly i18n: I18n,
   ) {
@@ -42,8 +42,8 @@ export class VrPreferences {
     this.opener.mesh.rotation.set(-0.1, 0.3, 0);
     this.panel.mesh.position.set(o.x - 0.7, o.y + 0.64, o.z - 0.32);
     this.panel.mesh.rotation.set(-0.12, 0.3, 0);
-    lab.view.scene.add(this.opener.mesh, this.panel.mesh);
-    const xr = lab.view.renderer.xr;
+    view.scene.add(this.opener.mesh, this.panel.mesh);
+    const xr = view.renderer.xr;
     xr.addEventListener('sessionstart', () => this.show(true));
     xr.addEventListener('sessionend', () => this.show(false));
     store.subscribe(() => this.draw());

@@ -9,11 +9,12 @@
 // - snap turn: the right thumbstick pushed past ±0.7 turns the learner 30° about where they stand;
 // - recentring: a thumbstick click (either) puts the learner back at the bench's front, facing it;
 // - seated, the ray also grabs what it points at (XRInput), since the learner cannot step closer.
-// Preferences come from src/app/preferences.ts and are followed live. Metres, radians.
+// The preferences are handed in by the app (ComfortPrefs, src/input/benchHeight.ts) and followed
+// live. Metres, radians.
 
 import { type Object3D, Quaternion, Vector3 } from 'three';
 import type { WebXRManager } from 'three';
-import { BENCH_HEIGHT, type Preferences } from '../app/preferences';
+import { BENCH_HEIGHT, type ComfortPrefs } from './benchHeight';
 
 /** the scene's own bench-top height, m (LAB_OFFSET.y) */
 export const SCENE_BENCH_M = 0.9;
@@ -21,7 +22,7 @@ export const SEATED_DROP_M = 0.22;
 export const SNAP_RAD = Math.PI / 6;
 
 /** The bench top's height above the learner's floor for these preferences, m. */
-export function benchHeightFor(p: Pick<Preferences, 'seatedVR' | 'benchHeight_m'>): number {
+export function benchHeightFor(p: ComfortPrefs): number {
   const h = Math.min(BENCH_HEIGHT.max, Math.max(BENCH_HEIGHT.min, p.benchHeight_m));
   return p.seatedVR ? Math.max(BENCH_HEIGHT.min, h - SEATED_DROP_M) : h;
 }
@@ -47,7 +48,7 @@ export class XRComfort {
     private readonly xr: WebXRManager,
     /** the group holding the camera and the XR spaces */
     private readonly rig: Object3D,
-    private prefs: Pick<Preferences, 'seatedVR' | 'benchHeight_m'>,
+    private prefs: ComfortPrefs,
   ) {}
 
   get seated(): boolean {
@@ -77,7 +78,7 @@ export class XRComfort {
     this.rig.updateMatrixWorld(true);
   }
 
-  setPreferences(p: Pick<Preferences, 'seatedVR' | 'benchHeight_m'>): void {
+  setPreferences(p: ComfortPrefs): void {
     this.prefs = { seatedVR: p.seatedVR, benchHeight_m: p.benchHeight_m };
     this.apply();
   }

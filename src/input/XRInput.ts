@@ -5,13 +5,13 @@
 // Presence (issue 12): the controller and hand models load when a session starts
 // (view/XRModels), each controller casts a ray with a reticle (view/XRRay), grabs, set-downs
 // and drops pulse the controller (haptics.ts), and XRComfort turns, recentres and fits the
-// bench height (seated mode) from the preferences.
+// bench height (seated mode) from the preferences the app hands in (ComfortSource).
 
 import { type Group, type Intersection, Matrix4, type Object3D, Quaternion, Raycaster, Vector3, type WebXRManager, type XRHandSpace } from 'three';
-import { preferences } from '../app/preferences';
 import { XRModels } from '../view/XRModels';
 import { XRRay } from '../view/XRRay';
 import { pulse } from './haptics';
+import type { ComfortSource } from './benchHeight';
 import { XRComfort } from './XRComfort';
 import type { XRTools } from './XRTools';
 import { Quat } from '../liquid/math/quat';
@@ -79,6 +79,8 @@ export class XRInput {
     /** the lab group's world offset (model = world − offset) */
     private readonly labOffset: { x: number; y: number; z: number },
     private readonly scene: Object3D,
+    /** the learner's seated mode and bench height, followed live */
+    prefs: ComfortSource,
   ) {
     // the rig (LabView's 'xr-rig', holding the camera) carries the XR spaces too
     const rig = scene.getObjectByName('xr-rig') ?? scene;
@@ -119,7 +121,6 @@ export class XRInput {
       this.hands.map((h) => h.hand),
       (i) => this.hands[i].source,
     );
-    const prefs = preferences();
     this.comfort = new XRComfort(xr, rig, prefs.get());
     prefs.subscribe((p) => this.comfort.setPreferences(p));
     xr.addEventListener('sessionstart', () => {

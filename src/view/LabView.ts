@@ -22,7 +22,6 @@ import {
   Vector3,
   WebGLRenderer,
 } from 'three';
-import { preferences } from '../app/preferences';
 import { BENCH, SINK } from '../lab/layout';
 import { ContactShadow } from './ContactShadows';
 import { Backdrop } from './backdrop';
@@ -49,6 +48,14 @@ export interface LabViewOptions {
   sink?: { minX: number; maxX: number; minZ: number; maxZ: number; top: number };
   /** 'points' (default: the swept stream, one instanced draw) or 'instanced' (the old InstancedMesh dots, for comparison) */
   particleRenderer?: 'points' | 'instanced';
+  /** the learner's quality preference, followed live ('auto': the frame time chooses); none: 'auto' */
+  quality?: QualitySource;
+}
+
+/** The quality preference as the view sees it: the value now and each change (the app's preferences store fits). */
+export interface QualitySource {
+  get(): { readonly quality: 'auto' | QualityLevel };
+  subscribe(fn: (now: { readonly quality: 'auto' | QualityLevel }, before: { readonly quality: 'auto' | QualityLevel }) => void): unknown;
 }
 
 const _v = new Vector3();
@@ -143,9 +150,9 @@ export class LabView {
     this.rig.add(this.camera);
     this.scene.add(this.rig);
     this.loupe = new Loupe(this);
-    const prefs = preferences();
-    this.followPreference(prefs.get().quality);
-    prefs.subscribe((p, before) => {
+    const prefs = opts.quality;
+    this.followPreference(prefs?.get().quality ?? 'auto');
+    prefs?.subscribe((p, before) => {
       if (p.quality !== before.quality) this.followPreference(p.quality);
     });
     this.resize();

@@ -2,8 +2,11 @@
 // imports nothing from the view, input or app layers, never three.js or IWER, and touches no
 // DOM; nothing outside src/lab and src/liquid writes into the LiquidWorld; and no code anywhere
 // in src replaces a model method on a live instance (the recorder and reset are the model's API).
-import { readdirSync, readFileSync } from 'node:fs';
-import { join, relative } from 'node:path';
+// Above the model, no layer imports from src/app (the app hands the view and the input what they
+// need, preferences included), and src/app's own files import one another without a circle,
+// `import type` counted: its parts meet through narrow interfaces, not through one another.
+import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
+import { dirname, join, relative } from 'node:path';
 import { describe, expect, it } from 'vitest';
 
 const SRC = join(import.meta.dirname, '..', '..', 'src');
@@ -19,8 +22,13 @@ function code(file: string): string {
     .replace(/(^|[^:'"`])\/\/.*$/gm, '$1');
 }
 
+/** The module specifiers a source text imports or re-exports: static, `import type`, and import('…'). */
+function importsIn(text: string): string[] {
+  return [...text.matchAll(/(?:import|export)\s[^'"`;]*?from\s*['"]([^'"]+)['"]|import\(\s*['"]([^'"]+)['"]\s*\)/g)].map((m) => m[1] ?? m[2]);
+}
+
 function importsOf(file: string): string[] {
-  return [...code(file).matchAll(/(?:import|export)\s[^'"`;]*?from\s*['"]([^'"]+)['"]|import\(\s*['"]([^'"]+)['"]\s*\)/g)].map((m) => m[1] ?? m[2]);
+  return importsIn(code(file));
 }
 
 const MODEL = ['liquid', 'chem', 'experiment', 'lab'];
@@ -93,5 +101,88 @@ describe('one writer', () => {
     expect(PATCH.test('w.emit = emit.bind(w);')).toBe(true);
     expect(PATCH.test('if (a.step === b) x();')).toBe(false);
     expect(PATCH.test('input.step = String(step);')).toBe(false);
+  });
+});
+
+/** the layers under src/app: none of them may import from it */
+const BELOW_APP = ['view', 'input', 'ui', 'lesson', 'lms', 'i18n', 'storage', 'cli', ...MODEL];
+
+/** The top-level folder of src a relative import from `file` lands in. */
+function layerOf(file: string, spec: string): string {
+  return relative(SRC, join(dirname(file), spec)).split(/[\\/]/)[0];
+}
+
+describe('nothing imports the app', () => {
+  for (const layer of BELOW_APP) {
+    it(`src/${layer} imports nothing from src/app`, () => {
+      const bad: string[] = [];
+      for (const f of files(join(SRC, layer))) {
+        for (const spec of importsOf(f)) if (spec.startsWith('.') && layerOf(f, spec) === 'app') bad.push(`${relative(SRC, f)} imports ${spec}`);
+      }
+      expect(bad).toEqual([]);
+    });
+  }
+
+  it('the guard sees an import of src/app from below', () => {
+    const from = join(SRC, 'view', 'LabView.ts');
+    expect(importsIn("import { preferences } from '../app/preferences';").map((s) => layerOf(from, s))).toEqual(['app']);
+    expect(importsIn("import type { Preferences } from '../app/preferences';").map((s) => layerOf(from, s))).toEqual(['app']);
+    expect(importsIn("import { Quat } from '../liquid/math/quat';").map((s) => layerOf(from, s))).toEqual(['liquid']);
+  });
+});
+
+/** A relative import resolved to a source file (`x` → x.ts or x/index.ts), or null (a stylesheet, a JSON). */
+function resolve(file: string, spec: string): string | null {
+  const base = join(dirname(file), spec);
+  for (const f of [base, `${base}.ts`, join(base, 'index.ts')]) if (existsSync(f) && statSync(f).isFile() && f.endsWith('.ts')) return f;
+  return null;
+}
+
+/** Every circle in a directed graph, each once, as the nodes along it (depth-first: a back edge to a
+ * node on the current path closes one). Enough for a guard: it finds at least one circle in every
+ * strongly connected part that has any. */
+function findCircles(graph: ReadonlyMap<string, readonly string[]>): string[][] {
+  const state = new Map<string, 'open' | 'done'>();
+  const path: string[] = [];
+  const circles: string[][] = [];
+  const visit = (n: string): void => {
+    state.set(n, 'open');
+    path.push(n);
+    for (const m of graph.get(n) ?? []) {
+      const s = state.get(m);
+      if (s === 'open') circles.push(path.slice(path.indexOf(m)));
+      else if (s === undefined) visit(m);
+    }
+    path.pop();
+    state.set(n, 'done');
+  };
+  for (const n of [...graph.keys()].sort()) if (!state.has(n)) visit(n);
+  return circles;
+}
+
+describe('src/app has no import circle', () => {
+  it('no file of src/app reaches itself through imports, type-only ones included', () => {
+    const app = join(SRC, 'app');
+    const graph = new Map<string, string[]>();
+    for (const f of files(app)) {
+      const to = importsOf(f)
+        .filter((s) => s.startsWith('.'))
+        .map((s) => resolve(f, s))
+        .filter((t): t is string => t !== null && !relative(app, t).startsWith('..'))
+        .map((t) => relative(SRC, t));
+      graph.set(relative(SRC, f), to);
+    }
+    // the graph is the real one: the entry reaches the composition root
+    expect(graph.get(join('app', 'main.ts'))).toContain(join('app', 'labApp.ts'));
+    expect(findCircles(graph).map((c) => c.join(' → '))).toEqual([]);
+  });
+
+  it('the cycle finder sees a circle, a type-only one and a self-import, and none in a chain', () => {
+    const g = (edges: Record<string, string[]>) => new Map(Object.entries(edges));
+    expect(findCircles(g({ a: ['b'], b: ['c'], c: ['a'], d: ['a'] }))).toEqual([['a', 'b', 'c']]);
+    expect(findCircles(g({ a: ['a'] }))).toEqual([['a']]);
+    expect(findCircles(g({ a: ['b', 'c'], b: ['c'], c: [], d: ['a', 'c'] }))).toEqual([]);
+    // the import reader keeps type-only imports and re-exports, which close circles as well
+    expect(importsIn("import type { Lab } from './Lab';\nexport type { X } from './x';\nconst m = import('./testHook');")).toEqual(['./Lab', './x', './testHook']);
   });
 });

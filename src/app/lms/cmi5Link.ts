@@ -10,8 +10,7 @@ import { Cmi5Client } from '../../lms/Cmi5Client';
 import { parseCmi5Launch } from '../../lms/launch';
 import { IndexedDbOutboxStore } from '../../lms/stores';
 import type { Actor } from '../../lms/launch';
-import type { LmsLink } from '../lmsLink';
-import type { LmsHooks } from './index';
+import type { LmsHooks, LmsLink } from '../lmsLink';
 
 /** One learner's id within the LMS: the account, or the mailbox. */
 export function actorKey(a: Actor): string {

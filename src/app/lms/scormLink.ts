@@ -7,8 +7,7 @@
 import { isLanguage } from '../../i18n/index';
 import type { LessonPlayer } from '../../lesson/LessonPlayer';
 import { findScorm12Api, Scorm12Adapter } from '../../lms/Scorm12Adapter';
-import type { LmsLink } from '../lmsLink';
-import type { LmsHooks } from './index';
+import type { LmsHooks, LmsLink } from '../lmsLink';
 
 export function scormLink(win: Window, _hooks: LmsHooks): LmsLink {
   const api = findScorm12Api(win as never);
