@@ -1,4 +1,4 @@
-// The learner's seed without an LMS (issue 14): a random id made once per browser and kept in
+// The learner's seed without an LMS: a random id made once per browser and kept in
 // IndexedDB, so a learner keeps their own unknowns across reloads and classmates on other
 // browsers get others. The notebook shows it, and a teacher can set one with ?seed=.
 

@@ -1,4 +1,4 @@
-// The learner's launch parameters (issue 14), validated with zod in the style of params.ts: a
+// The learner's launch parameters, validated with zod in the style of params.ts: a
 // bad value is refused whole and named in `warnings`. `?seed=` (in a lesson) is the learner's
 // seed for their hidden unknowns, set by a teacher; `?lms=scorm12` asks for the SCORM 1.2 API
 // of the LMS around the page; cmi5 launch parameters (cmi5 §8.1: endpoint, fetch, registration…)

@@ -1,6 +1,6 @@
-// What a lesson fixes in the learner's preferences (issue 15), applied through the store's
+// What a lesson fixes in the learner's preferences, applied through the store's
 // lock() when the lesson loads: the HUD readouts follow the lesson file's `show_volume` (the
-// field issue 13 added for "the HUD volume readout is a teacher-controlled option"). Given in
+// field that makes the HUD volume readout a teacher-controlled option). Given in
 // the file, it is locked to that value; left out, a lesson that asks for a reading locks the
 // readouts off (they would give the answer away) and any other leaves them to the learner.
 

@@ -1,7 +1,7 @@
-// URL parameters, validated with zod against fixed vocabularies and ranges (issue 7 "Bad
-// input"). Nothing from the URL reaches the DOM as markup. A malformed value falls back to its
+// URL parameters, validated with zod against fixed vocabularies and ranges.
+// Nothing from the URL reaches the DOM as markup. A malformed value falls back to its
 // default (the lab still starts); `warnings` names each rejected parameter so the app can log it.
-// Each value is checked whole (issue 18): no cut before the check, numbers in plain decimal
+// Each value is checked whole: no cut before the check, numbers in plain decimal
 // only (no '0x10', no spaces, no empty value). `?stress` is bounded by the particle pool;
 // `?frameclock=90` (24–240 Hz) is the browser bench's fixed frame clock.
 
@@ -25,7 +25,7 @@ export interface LaunchParams {
   /** advance every frame by 1/frameClock s whatever the display does (the bench's honest
    * per-frame figures at a headset's rate on a slow renderer), null = real time */
   frameClock: number | null;
-  /** drive the lab with seeded random input (issue 7, PhET's ?fuzz) */
+  /** drive the lab with seeded random input (PhET's ?fuzz) */
   fuzz: boolean;
   /** the fuzzer's seed (a 32-bit unsigned integer) */
   seed: number;
@@ -62,7 +62,7 @@ type Field = keyof typeof FIELDS;
 
 export function parseParams(search: string): LaunchParams {
   const warnings: string[] = [];
-  // Read whole, never cut: a cut query could end inside a value and pass what is left (issue 18).
+  // Read whole, never cut: a cut query could end inside a value and pass what is left.
   // Parsing is linear, and each value is refused past MAX_VALUE_LENGTH before it is checked.
   const q = new URLSearchParams(search);
   const get = <K extends Field>(key: K): z.output<(typeof FIELDS)[K]> | undefined => {

@@ -1,4 +1,4 @@
-// The learner's lesson progress in the app (issue 14 "Resume"): the player (steps, hints,
+// The learner's lesson progress in the app: the player (steps, hints,
 // answers) and the notebook come back from this device's IndexedDB, or from what the LMS kept
 // (SCORM suspend_data, the cmi5 State API) when it has a snapshot of this learner, and are
 // saved again after every change (src/lesson/autosave.ts). Everything is kept under the

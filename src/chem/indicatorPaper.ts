@@ -1,5 +1,5 @@
 /**
- * Universal indicator paper (pH test strips, issue 13): the colour of the Yamada-type universal
+ * Universal indicator paper (pH test strips): the colour of the Yamada-type universal
  * indicator (stockroom `universal`: thymol blue, methyl red, bromothymol blue, phenolphthalein in
  * the recipe's ratio) at a given pH, from each dye's acid–base forms at that pH (their log K of
  * protonation in species.ts, unit activity coefficients: the paper's own buffer is not modelled)

@@ -30,7 +30,7 @@ const USAGE = `usage: meniscus run FILE [--json] [--dt S] [--until S] [--trace O
 
 export class UsageError extends Error {}
 
-/** A decimal number, whole: '' , ' 5', '0x10' and '5 junk' are refused (issue 18). */
+/** A decimal number, whole: '' , ' 5', '0x10' and '5 junk' are refused. */
 const DECIMAL = /^[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?$/;
 
 function positiveNumber(name: string, raw: string | undefined, min: number, max: number): number | undefined {
@@ -96,7 +96,7 @@ export function main(argv: string[], out: (s: string) => void, err: (s: string) 
   }
 }
 
-/** pH, solids and turbidity of a container's report (issue 5), when the chemistry gave them. */
+/** pH, solids and turbidity of a container's report, when the chemistry gave them. */
 function chemLine(c: LabContainerReport): string {
   if (c.pH === null) return '';
   const solids = Object.entries(c.solids_mg)
@@ -117,7 +117,7 @@ function gasText(gas_mol: Record<string, number> | undefined): string {
     .join(', ');
 }
 
-/** A solid body: where it is, its mass, and what melted, reacted or plated on it (issue 17). */
+/** A solid body: where it is, its mass, and what melted, reacted or plated on it. */
 function solidLine(id: string, b: LabReport['solids'][string]): string {
   const changes = [
     b.melted_mL > 0.005 ? `${b.melted_mL.toFixed(2)} mL melted` : '',
@@ -128,7 +128,7 @@ function solidLine(id: string, b: LabReport['solids'][string]): string {
 }
 
 function humanReport(title: string, r: LabReport): string {
-  // the title is the file's: escape any control or bidi character before it reaches a terminal (issue 18)
+  // the title is the file's: escape any control or bidi character before it reaches a terminal
   const lines = [`${cleanLine(title)} — ${r.time_s.toFixed(2)} s, ${r.steps} steps`];
   for (const [id, c] of Object.entries(r.containers)) {
     lines.push(`  ${id.padEnd(10)} ${c.volume_mL.toFixed(2).padStart(8)} mL  level ${c.level_mm.toFixed(1)} mm  tilt ${c.tilt_deg.toFixed(1)}°  ${c.color}${chemLine(c)}`);

@@ -1,6 +1,6 @@
 // Reads a file named on the command line as UTF-8 text, at most `limit` bytes: it reads in
 // chunks and stops one byte past the limit, so an endless input (/dev/zero, a FIFO, a pipe)
-// never costs more than the limit (issue 18). On failure it writes one line to stderr —
+// never costs more than the limit. On failure it writes one line to stderr —
 // `meniscus: cannot read FILE: CODE`, or `FILE: (root): …` when the file is too large — and
 // returns null (the caller exits 2). A UTF-8 byte order mark is kept for the parser to skip.
 

@@ -1,4 +1,4 @@
-// `meniscus run FILE --trace OUT.ndjson [--trace-hz N]` (issue 11): runs the experiment and
+// `meniscus run FILE --trace OUT.ndjson [--trace-hz N]`: runs the experiment and
 // writes one JSON line per sample — the time, each container's volume, level, tilt, surface
 // rms, the surface heights at its centre and at 4 points on its rim (local +x, +z, −x, −z, just
 // inside the wall), vortex and mixedness, and the world's totals — so a time series comes from

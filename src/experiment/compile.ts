@@ -69,12 +69,12 @@ export type TimedEvent =
   | { t: number; kind: 'calibrate'; meter: string; buffer: number }
   | { t: number; kind: 'dip'; strip: string; in: string }
   | { t: number; kind: 'invert'; container: string }
-  /** a delivery tube from `from` into `into` (null: taken out) (issue 16) */
+  /** a delivery tube from `from` into `into` (null: taken out) */
   | { t: number; kind: 'gas-tube'; from: string; into: string | null }
-  /** a solid dropped into a glass; a plate's stirrer set (issue 17) */
+  /** a solid dropped into a glass; a plate's stirrer set */
   | { t: number; kind: 'drop-solid'; solid: string; into: string }
   | { t: number; kind: 'stirrer'; plate: string; rpm: number }
-  /** a plate's heater set (null: off) (issue 16) */
+  /** a plate's heater set (null: off) */
   | { t: number; kind: 'hotplate'; plate: string; set: number | null };
 
 export interface CompiledExperiment {
@@ -472,7 +472,7 @@ export const PIPETTE_TIP_IN_SOURCE = 0.008;
 export const PIPETTE_TIP_IN_RECEIVER = 0.02;
 
 /**
- * Pipette (issue 13): carried upright over `from` (PIPETTE_CARRY_S) with its tip above the rim,
+ * Pipette: carried upright over `from` (PIPETTE_CARRY_S) with its tip above the rim,
  * lowered until the tip is PIPETTE_TIP_IN_SOURCE above the inside bottom (PIPETTE_DIP_S), the
  * filler draws to the mark ('to-mark', for `fill` s), lifted out, carried over `into`, lowered
  * to PIPETTE_TIP_IN_RECEIVER above its bottom, released ('release') for `deliver` s (free delivery

@@ -1,8 +1,8 @@
 // Errors from loading an experiment file. Every message names the file and the JSON path of
 // the field, e.g. `examples/x.json: actions[3].tilt.tilt_deg: expected number between 0 and 180`,
-// one line per problem, at most MAX_LINES lines (issue 2, validation; issue 7, bad input).
+// one line per problem, at most MAX_LINES lines.
 // Values taken from the file are quoted with quote(); each line is also cleaned, so no
-// control character, bidi override or ANSI escape from a file reaches a terminal (issue 18).
+// control character, bidi override or ANSI escape from a file reaches a terminal.
 
 import type { z } from 'zod';
 
@@ -66,7 +66,7 @@ export function formatPath(path: readonly PropertyKey[]): string {
 /**
  * zod issues as `path: message` lines: unknown keys one per key, a union with no matching
  * discriminator as "expected one of …" (or the caller's own wording), a union whose input
- * picks one option by its keys as that option's own problems (issue 18: "too many checks",
+ * picks one option by its keys as that option's own problems ("too many checks",
  * not "expected one check"), the rest as zod says.
  */
 export function zodIssues(err: z.ZodError, onDiscriminator?: (path: readonly PropertyKey[]) => ExperimentIssue): ExperimentIssue[] {

@@ -1,4 +1,4 @@
-// The cheap checks that run before zod (issue 7, bad input): the size of the text, JSON syntax
+// The cheap checks that run before zod (bad input): the size of the text, JSON syntax
 // with a line and column, and one iterative walk of the parsed value for depth, array and
 // string sizes, and prototype-pollution keys. None of them recurses, so no input can blow the
 // stack, and each stops at the first problem, so a huge array costs nothing to reject.
@@ -9,7 +9,7 @@ import { FORBIDDEN_KEYS, LIMITS } from './limits';
 /**
  * JSON.parse with the syntax error's line and column, or null and an issue. A UTF-8 byte
  * order mark is skipped; text that decodes with NULs or a mangled UTF-16 mark is refused as
- * UTF-16 (issue 18). The message is one line, with a short excerpt quoted and escaped.
+ * UTF-16. The message is one line, with a short excerpt quoted and escaped.
  */
 export function parseJsonText(text: string): { value: unknown } | { issue: ExperimentIssue } {
   if (text.length > LIMITS.maxTextLength) {

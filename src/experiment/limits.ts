@@ -1,4 +1,4 @@
-// Limits that keep a hostile or mistaken experiment file cheap to reject (issue 7, bad input).
+// Limits that keep a hostile or mistaken experiment file cheap to reject (bad input).
 // The cheap structural ones are checked by guard.ts before zod sees the data; the rest are
 // in the schema. All of them are documented in docs/experiment-format.md.
 
@@ -35,7 +35,7 @@ export const ID_PATTERN = /^[A-Za-z0-9_.-]+$/;
 export const CHEM_ID_PATTERN = /^[A-Za-z0-9()+_.-]+$/;
 
 /** The smallest inner radius of any glass, mm: a capillary tube. Below it the surface grid's
- * cells would be so small that the waves need unbounded sub-steps (issue 18). */
+ * cells would be so small that the waves need unbounded sub-steps. */
 export const MIN_GLASS_RADIUS_MM = 2;
 /** The lowest inner height of a glass (or an Erlenmeyer's cone), mm. */
 export const MIN_GLASS_HEIGHT_MM = 5;
@@ -43,7 +43,7 @@ export const MIN_GLASS_HEIGHT_MM = 5;
 /**
  * Names every JavaScript object inherits (Object.prototype's own property names, and
  * `prototype`): refused as ids, so that no id can read or replace a prototype in a keyed
- * table (issue 18). The tables in src are Maps or null-prototype objects as well.
+ * table. The tables in src are Maps or null-prototype objects as well.
  */
 export const RESERVED_IDS: ReadonlySet<string> = new Set([
   '__proto__', 'constructor', 'prototype', 'hasOwnProperty', 'isPrototypeOf', 'propertyIsEnumerable',

@@ -4,7 +4,7 @@
 //   2. the zod schema (schema.ts);
 //   3. cross-references: unique ids, ids that exist, stockroom solutions, capacities;
 //   4. the schedule: no two actions move one object at the same time, and every action starts
-//      and ends within the longest run (LIMITS.maxTime_s, issue 18).
+//      and ends within the longest run (LIMITS.maxTime_s).
 // Every value taken from the file is quoted with quote() in a message.
 
 import { beaker, type ContainerShape, cylinder, erlenmeyer, graduatedCylinder, PRESETS, type PresetName, testTube } from '../liquid/geometry/shape';
@@ -18,13 +18,13 @@ import type { ActionBody, ActionSpec, ContainerSpec, ContentsSpec, DropperSpec, 
 import { ACTION_KINDS, type ContainerData, type ContentsData, ExperimentFile, type ExperimentFileData, type OrientationData, type ShapeData } from './schema';
 import { actionDuration, actionObjects, DRIP_INTERVAL_S, FAUCET_FLOW, PIPETTE_TOUCH_OFF_S, PROBE_DEFAULT_HEIGHT_MM } from './timing';
 
-/** what an id may name: glassware, a dropper, a rod, or an instrument (issue 13) */
+/** what an id may name: glassware, a dropper, a rod, or an instrument */
 type RefKind = 'container' | 'dropper' | 'rod' | 'ph-meter' | 'thermometer' | 'ph-strips' | 'solid' | 'hotplate';
 import { PIPETTE_DRAW_RATE, pipetteDeliveryTime } from '../liquid/volumetric/delivery';
 import { funnelSeat, isFunnel } from '../liquid/volumetric/funnel';
 
 /**
- * The stockroom ids accepted when the caller gives none (issue 5; `iodine` is in the chemistry
+ * The stockroom ids accepted when the caller gives none (`iodine` is in the chemistry
  * stockroom too). The caller may pass the live list from src/chem instead; the tests check
  * that every id here is in that stockroom.
  */
@@ -32,9 +32,9 @@ export const DEFAULT_KNOWN_SOLUTIONS: readonly string[] = [
   'HCl', 'NaOH', 'CH3COOH', 'NH3', 'NaCl', 'AgNO3', 'Pb(NO3)2', 'KI', 'CuSO4', 'FeCl3', 'KSCN',
   'Na2CO3', 'BaCl2', 'Na2SO4', 'KMnO4', 'water', 'phenolphthalein', 'BTB', 'methyl-orange',
   'methyl-red', 'universal', 'iodine', 'buffer-4.01', 'buffer-6.86', 'buffer-10.01',
-  // issue 16, redox
+  // redox
   'FeSO4', 'H2O2', 'starch', 'Na2S2O3', 'H2C2O4', 'Na2C2O4',
-  // issue 16, the ion tests
+  // the ion tests
   'H2SO4', 'HNO3', 'ZnSO4', 'Al2(SO4)3', 'CaCl2', 'MgSO4', 'NH4Cl', 'KBr', 'limewater',
 ];
 
@@ -133,7 +133,7 @@ function normalise(d: ExperimentFileData, fileName: string, known: readonly stri
     return { id: ins.id, kind: ins.kind, seed: ins.seed ?? 1 };
   });
 
-  // solids (issue 17): by default in a row on the bench in front of the glassware
+  // solids: by default in a row on the bench in front of the glassware
   const solids: SolidModelSpec[] = (d.solids ?? []).map((s, i) => {
     const p = ['solids', i];
     claim(s.id, 'solid', [...p, 'id']);
@@ -247,7 +247,7 @@ function buildShape(c: ContainerData, p: PropertyKey[], issues: Issues): Contain
 
 /**
  * A glass must hold something, and its contents must fit below the lowest point of its rim
- * (the spout) at its starting tilt: more would spill at t = 0 (issue 18).
+ * (the spout) at its starting tilt: more would spill at t = 0.
  */
 function checkCapacity(shape: ContainerShape, q: Quat, contents: ContentsSpec, c: ContainerData, p: PropertyKey[], issues: Issues): void {
   const upright = capacityAt(shape, 0, 1, 0, _lip);

@@ -39,7 +39,7 @@ export interface ContainerSpec {
   preset: PresetName | null;
   pose: Pose;
   contents: ContentsSpec;
-  /** a bung with a delivery tube into this other glass from the start (the file's gas_to; issue 16), or null */
+  /** a bung with a delivery tube into this other glass from the start (the file's gas_to), or null */
   gasTo: string | null;
 }
 
@@ -89,13 +89,13 @@ export type ActionBody =
   | { kind: 'probe'; meter: string; in: string; for: number; x: number; h: number; calibrate: number | null }
   | { kind: 'dip'; strip: string; in: string }
   | { kind: 'invert'; container: string; times: number }
-  /** a delivery tube leads the gas `from` releases into `into` for `for` s (null: to the end) (issue 16) */
+  /** a delivery tube leads the gas `from` releases into `into` for `for` s (null: to the end) */
   | { kind: 'gas_to'; from: string; into: string; for: number | null }
-  /** a solid dropped into a glass (issue 17) */
+  /** a solid dropped into a glass */
   | { kind: 'drop_solid'; solid: string; into: string }
-  /** a hot plate's stirrer at rpm for `for` s (issue 17) */
+  /** a hot plate's stirrer at rpm for `for` s */
   | { kind: 'stirrer'; plate: string; rpm: number; for: number }
-  /** a hot plate's heater at `set` °C (null: off), for `for` s then off (null: stays) (issue 16) */
+  /** a hot plate's heater at `set` °C (null: off), for `for` s then off (null: stays) */
   | { kind: 'hotplate'; plate: string; set: number | null; for: number | null };
 
 export type ActionSpec = ActionBody & {
@@ -115,7 +115,7 @@ export interface InstrumentModelSpec {
   seed: number;
 }
 
-/** A solid body (issue 17): size m (edge, diameter or length), its centre's starting position m. */
+/** A solid body: size m (edge, diameter or length), its centre's starting position m. */
 export interface SolidModelSpec {
   id: string;
   kind: SolidKind;
@@ -123,7 +123,7 @@ export interface SolidModelSpec {
   position: Vec3;
 }
 
-/** A hot plate (issues 16, 17): the centre of its top, m. */
+/** A hot plate: the centre of its top, m. */
 export interface HotplateModelSpec {
   id: string;
   position: Vec3;
@@ -137,11 +137,11 @@ export interface Experiment {
   containers: ContainerSpec[];
   droppers: DropperSpec[];
   rods: RodSpec[];
-  /** pH meters, thermometers, pH strips (issue 13) */
+  /** pH meters, thermometers, pH strips */
   instruments: InstrumentModelSpec[];
-  /** ice, marble chips, zinc granules, stir bars (issue 17) */
+  /** ice, marble chips, zinc granules, stir bars */
   solids: SolidModelSpec[];
-  /** hot plates with a stirrer (issues 16, 17) */
+  /** hot plates with a stirrer */
   hotplates: HotplateModelSpec[];
   /** in file order */
   actions: ActionSpec[];

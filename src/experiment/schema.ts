@@ -1,5 +1,4 @@
-// The zod schema of an experiment file (issue 2 "Experiment files and the CLI", issue 3 stir
-// and rod keyframes, issue 5 solutions, droppers and drips). The file is in lab units: mm, mL,
+// The zod schema of an experiment file. The file is in lab units: mm, mL,
 // degrees, seconds. Objects are strict: an unknown key is an error naming its path, so a typo
 // never passes silently. Names may be added here but never renamed: teachers' files use them.
 // Cross-references (ids, stockroom solutions, overlapping actions) are checked in load.ts.
@@ -29,7 +28,7 @@ const count = (min: number, max: number) => {
 const idMsg = `expected an id: 1 to ${LIMITS.maxIdLength} letters, digits, '_', '-' or '.'`;
 const reservedMsg = (what: string) => (iss: { input?: unknown }) =>
   `${quote(iss.input)} is a name every JavaScript object already has; choose another ${what}`;
-/** An object id (container, dropper, rod, step, question, unknown): the id pattern, and no name of Object.prototype (issue 18). */
+/** An object id (container, dropper, rod, step, question, unknown): the id pattern, and no name of Object.prototype. */
 export const Id = z
   .string({ error: typeError(idMsg) })
   .regex(ID_PATTERN, idMsg)
@@ -37,7 +36,7 @@ export const Id = z
   .refine((s) => !RESERVED_IDS.has(s), { error: reservedMsg('id') });
 
 const chemMsg = `expected a chemical id: 1 to ${LIMITS.maxIdLength} letters, digits, '(', ')', '+', '-', '_' or '.'`;
-/** A stockroom solution, species or solid id, e.g. "Pb(NO3)2", "Cu(NH3)4+2" (issue 18: no other characters). */
+/** A stockroom solution, species or solid id, e.g. "Pb(NO3)2", "Cu(NH3)4+2" (no other characters). */
 export const ChemId = (what: string) =>
   z
     .string({ error: typeError(`${chemMsg} (${what})`) })
@@ -77,7 +76,7 @@ export const Orientation = {
 
 // ---- glassware ----------------------------------------------------------------------------
 const wall_mm = between(0.3, 10, 'mm').optional();
-/** The smallest glass the model resolves (a capillary tube): radii ≥ 2 mm, heights ≥ 5 mm (issue 18). */
+/** The smallest glass the model resolves (a capillary tube): radii ≥ 2 mm, heights ≥ 5 mm. */
 const Radius = between(MIN_GLASS_RADIUS_MM, 500, 'mm');
 const Height = between(MIN_GLASS_HEIGHT_MM, 2000, 'mm');
 const RoundDims = { inner_radius_mm: Radius, height_mm: Height, wall_mm };
@@ -231,14 +230,14 @@ export const Faucet = z.strictObject({
   flow_mL_s: between(0, 200, 'mL/s').optional(),
 });
 
-/** A burette's stopcock turned to `open` (0 closed … 1 fully open) over `over_s` (issue 13). */
+/** A burette's stopcock turned to `open` (0 closed … 1 fully open) over `over_s`. */
 export const Stopcock = z.strictObject({
   burette: Id,
   open: between(0, 1, 'number'),
   over_s: Duration,
 });
 
-/** A transfer with a volumetric pipette (issue 13): fill it to its mark in `from`, deliver it into `into`. */
+/** A transfer with a volumetric pipette: fill it to its mark in `from`, deliver it into `into`. */
 export const Pipette = z.strictObject({
   from: Id,
   into: Id,
@@ -248,7 +247,7 @@ export const Pipette = z.strictObject({
   pipette: Id.optional(),
 });
 
-/** A pH meter's (or thermometer's) probe in a glass for `for_s` (issue 13); then back in its holder, the display holding its last reading. */
+/** A pH meter's (or thermometer's) probe in a glass for `for_s`; then back in its holder, the display holding its last reading. */
 export const Probe = z.strictObject({
   /** a "ph-meter" or "thermometer" of `instruments` */
   meter: Id,
@@ -260,20 +259,20 @@ export const Probe = z.strictObject({
   calibrate_pH: between(0, 14, 'pH').optional(),
 });
 
-/** A fresh pH test strip dipped into a glass (issue 13). */
+/** A fresh pH test strip dipped into a glass. */
 export const Dip = z.strictObject({
   /** a "ph-strips" pad of `instruments` */
   strip: Id,
   in: Id,
 });
 
-/** A stoppered volumetric flask inverted `times` times to mix it (issue 13). */
+/** A stoppered volumetric flask inverted `times` times to mix it. */
 export const Invert = z.strictObject({
   container: Id,
   times: count(1, 100),
 });
 
-/** A delivery tube from a glass closed by a bung into another glass's liquid: the gas the first releases dissolves in the second (issue 16). */
+/** A delivery tube from a glass closed by a bung into another glass's liquid: the gas the first releases dissolves in the second. */
 export const GasTo = z.strictObject({
   from: Id,
   into: Id,
@@ -281,13 +280,13 @@ export const GasTo = z.strictObject({
   for_s: positive(LIMITS.maxTime_s, 'seconds').optional(),
 });
 
-/** A solid body dropped into a glass: let go just over its mouth (issue 17). */
+/** A solid body dropped into a glass: let go just over its mouth. */
 export const DropSolid = z.strictObject({
   solid: Id,
   into: Id,
 });
 
-/** A hot plate's magnetic stirrer run at `rpm` for `for_s`, then off (issue 17). */
+/** A hot plate's magnetic stirrer run at `rpm` for `for_s`, then off. */
 export const StirrerAction = z.strictObject({
   /** a plate of `hotplates` */
   plate: Id,
@@ -295,7 +294,7 @@ export const StirrerAction = z.strictObject({
   for_s: Duration,
 });
 
-/** A hot plate's heater set to `set_C` °C or "off" (issue 16); with `for_s`, off again after that long. */
+/** A hot plate's heater set to `set_C` °C or "off"; with `for_s`, off again after that long. */
 export const HotplateAction = z.strictObject({
   /** a plate of `hotplates` */
   plate: Id,
@@ -330,7 +329,7 @@ export const Action = z.strictObject({
   gas_to: GasTo.optional().describe('a delivery tube leads the gas `from` releases (CO2 …) into the liquid of `into` for for_s (default: to the end)'),
 });
 
-/** An instrument on the bench (issue 13). */
+/** An instrument on the bench. */
 export const Instrument = z.strictObject({
   id: Id,
   kind: z.enum(['ph-meter', 'thermometer', 'ph-strips'], { error: typeError('expected "ph-meter", "thermometer" or "ph-strips"') }),
@@ -339,7 +338,7 @@ export const Instrument = z.strictObject({
 });
 
 const solidKindMsg = `expected one of ${SOLID_KINDS.map((k) => JSON.stringify(k)).join(', ')}`;
-/** A solid body on the bench (issue 17): where its centre starts (default: on the bench in front of the glassware). */
+/** A solid body on the bench: where its centre starts (default: on the bench in front of the glassware). */
 export const Solid = z.strictObject({
   id: Id,
   kind: z.enum(SOLID_KINDS, { error: typeError(solidKindMsg) }),
@@ -348,7 +347,7 @@ export const Solid = z.strictObject({
   position_mm: Vec3mm.optional(),
 });
 
-/** A hot plate with a magnetic stirrer (issues 16 and 17): the centre of its top, mm; a glass stands on it when its base is there. */
+/** A hot plate with a magnetic stirrer: the centre of its top, mm; a glass stands on it when its base is there. */
 export const Hotplate = z.strictObject({
   id: Id,
   position_mm: Vec3mm,

@@ -1,4 +1,4 @@
-// UI languages (issue 6): Japanese and English through i18next, every UI string in
+// UI languages: Japanese and English through i18next, every UI string in
 // locales/{en,ja}.json, switchable at runtime. Lesson text is in the lesson files themselves
 // ({ ja, en }) and is picked by LessonPlayer.text(); this module carries the app's own strings.
 // `createI18n` gives an isolated instance (tests, several panels); `t` / `setLanguage` on it.

@@ -30,9 +30,9 @@ export interface Grabbable {
 export interface PoseSink {
   setPose(id: string, position: Readonly<Vec3>, orientation: Readonly<Quat>): boolean;
   poseOf(id: string, position: Vec3, orientation: Quat): boolean;
-  /** a held solid body let go where it is (issue 17): it falls, into a glass or onto the bench */
+  /** a held solid body let go where it is: it falls, into a glass or onto the bench */
   releaseSolid?(id: string): boolean;
-  /** where a glass set down at (x, z) stands instead of the bench: a funnel in a burette's top (issue 13), or null */
+  /** where a glass set down at (x, z) stands instead of the bench: a funnel in a burette's top, or null */
   seatOf?(id: string, x: number, z: number, out: Vec3): Vec3 | null;
 }
 
@@ -58,7 +58,7 @@ export class Grabbables {
   setPose(id: string, position: Readonly<Vec3>, orientation: Readonly<Quat>): void {
     const g = this.items.get(id);
     if (!g || !position.isFinite()) return;
-    // a solid set down is let go where the hand holds it, and falls (issue 17)
+    // a solid set down is let go where the hand holds it, and falls
     if (g.kind === 'solid' && !g.held) {
       this.sink.releaseSolid?.(id);
       this.sink.poseOf(id, g.position, g.orientation);

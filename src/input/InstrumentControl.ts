@@ -1,4 +1,4 @@
-// The desktop control of the instruments (issue 13): a click on a probe (the pH meter's or the
+// The desktop control of the instruments: a click on a probe (the pH meter's or the
 // thermometer's) or on the pad of pH strips takes it up; the next click on a glass puts the
 // probe into it (its tip 8 mm above the bottom, on the axis) or dips a strip; a click on a probe
 // that is in a glass puts it back in its holder; a click on a meter's box calibrates it against

@@ -1,4 +1,4 @@
-// The keyboard's keys for the instruments (issue 15 with issue 13's pH meter, strips and
+// The keyboard's keys for the instruments (the pH meter, strips and
 // thermometer), pressed on a focused glass's button in the bench list (src/ui/BenchList.ts):
 // - P puts the pH meter's probe into the focused glass (its tip 8 mm off the bottom, as the mouse
 //   does); pressed on the glass it is in, it goes back to its holder;

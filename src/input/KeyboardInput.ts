@@ -1,14 +1,14 @@
-// Keyboard operation of the bench (issue 15, WCAG 2.1.1): the keys a focused bench object's
+// Keyboard operation of the bench (WCAG 2.1.1): the keys a focused bench object's
 // button (src/ui/BenchList.ts) passes here. Enter or Space picks the object up and sets it
 // down; the arrow keys move the held object between places — its own place, over each other
 // upright glass ("over Beaker 100 mL"), over the sink — and Shift+arrows nudge it 1 cm; Q and
 // E tilt it to pour (about the point that puts its lip over the glass it is over); D adds a
 // drop from a held dropper; S starts and stops stirring with the held rod in the glass it is
 // over (the rod is driven round a circle through its poses, as a script would); W squirts the
-// held wash bottle while held down; Escape puts it back. On a burette (issue 13's stopcock):
+// held wash bottle while held down; Escape puts it back. On a burette (its stopcock):
 // O opens the stopcock a step further (drops, faster drops, a stream, fully open), C closes
 // it, D lets exactly one drop fall (opened to a slow drip until the burette counts one more).
-// A held volumetric pipette (issue 13's filler) stands with its tip in the glass it is over; F
+// A held volumetric pipette (with its filler) stands with its tip in the glass it is over; F
 // fills it to the mark from that glass, V lets it deliver, X closes the filler. Every pose goes through
 // Grabbables.setPose, so the lab model takes it like any other input. What happened is said
 // through `say` (the app's live region).
@@ -201,7 +201,7 @@ export class KeyboardInput {
       return;
     }
     if (place.kind === 'over' && place.target && this.grabbables.seatFor(g.id, place.target.x, place.target.z, _p)) {
-      // a funnel stands in the burette's top (issue 13)
+      // a funnel stands in the burette's top
       this.grabbables.setPose(g.id, _p, IDENTITY);
       this.actions.say(t('a11y.setDownIn', { name: g.name, target: this.actions.nameOf(place.target.id) }), 'move');
       return;

@@ -1,4 +1,4 @@
-// The desktop control of a burette's stopcock (issue 13): the wheel over the stopcock's handle
+// The desktop control of a burette's stopcock: the wheel over the stopcock's handle
 // turns it (a notch 0.02 of a full opening; with Shift 0.005, for single drops), and a vertical
 // drag on the handle turns it (200 px from closed to fully open, up opens). It writes only the
 // model's input (setStopcock, through `setOpen`) and takes the pointer from the other desktop

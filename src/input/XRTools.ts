@@ -1,4 +1,4 @@
-// XR control of the glassware's tools (issue 13), by controller and by hand, for XRInput:
+// XR control of the glassware's tools, by controller and by hand, for XRInput:
 // - a burette's stopcock, when the hand is at its handle (the reach point within STOPCOCK_REACH
 //   of the handle, or a controller's ray on it) and holds nothing:
 //   - the thumbstick pushed forward opens it, pulled back closes it, at up to STICK_RATE of a

@@ -1,4 +1,4 @@
-// When a single-key shortcut may fire (issue 15, WCAG 2.1.4): never while focus is in an
+// When a single-key shortcut may fire (WCAG 2.1.4): never while focus is in an
 // editable field (text, number, select, contenteditable) or a dialog, never with Ctrl, Alt or
 // Meta held, never for a key another control already handled, and not at all when the learner
 // turned shortcuts off in the preferences.

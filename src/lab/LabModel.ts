@@ -1,6 +1,6 @@
-// The lab as one model (issue 10, after PhET's model/view split): it owns the LiquidWorld, its
+// The lab as one model (after PhET's model/view split): it owns the LiquidWorld, its
 // chemistry and the primaries table, and the dispensers (dropper bottles, wash bottles, the
-// tap) and the burettes' stopcocks (issue 13, burette.ts) and the instruments (pH meters,
+// tap) and the burettes' stopcocks (burette.ts) and the instruments (pH meters,
 // thermometers, pH strips: src/lab/instruments) as model objects. Its inputs — setPose, drop,
 // setSqueezing, setTap, setStopcock, setSuction, setProbe, calibrateMeter, dip, invert, release, reset, restore — are the only writers of the world: the browser's input layer, the script driver
 // (`meniscus run`, lesson replays, the browser's ?replay), the fuzzers, the action-log replay
@@ -42,25 +42,25 @@ export interface LabRecorder {
   tap(on: boolean, flow: number | undefined): void;
   /** a burette's stopcock turned to `open` (0..1) */
   stopcock(burette: string, open: number): void;
-  /** a pipette's filler set to a mode (issue 13) */
+  /** a pipette's filler set to a mode */
   suction(pipette: string, mode: SuctionMode): void;
-  /** a meter's or thermometer's probe put into a glass at (x, h) m, or into its holder (null) (issue 13) */
+  /** a meter's or thermometer's probe put into a glass at (x, h) m, or into its holder (null) */
   probe?(instrument: string, container: string | null, x: number, h: number): void;
-  /** a pH meter calibrated against a buffer of pH `buffer` (issue 13) */
+  /** a pH meter calibrated against a buffer of pH `buffer` */
   calibrate?(meter: string, buffer: number): void;
-  /** a pH strip dipped into a glass (issue 13) */
+  /** a pH strip dipped into a glass */
   dip?(strips: string, container: string): void;
-  /** a stoppered volumetric flask inverted once (issue 13) */
+  /** a stoppered volumetric flask inverted once */
   invert?(container: string): void;
-  /** a solid body dropped into a glass (issue 17) */
+  /** a solid body dropped into a glass */
   dropSolid?(solid: string, container: string): void;
-  /** a held solid body let go (issue 17) */
+  /** a held solid body let go */
   releaseSolid?(solid: string): void;
-  /** a hot plate's stirrer set to rpm (issue 17) */
+  /** a hot plate's stirrer set to rpm */
   stirrer?(plate: string, rpm: number): void;
-  /** a hot plate's heater set to set_C °C, or off (null) (issue 16) */
+  /** a hot plate's heater set to set_C °C, or off (null) */
   hotplate?(plate: string, set_C: number | null): void;
-  /** a delivery tube leads the gas `from` releases into `into` (null: the tube taken out) (issue 16) */
+  /** a delivery tube leads the gas `from` releases into `into` (null: the tube taken out) */
   gasTube?(from: string, into: string | null): void;
   release(position: Readonly<Vec3>, velocity: Readonly<Vec3>, volume: number, conc: ArrayLike<number>): void;
   reset(): void;
@@ -81,11 +81,11 @@ export interface LabModelSpec extends BenchSpec {
   /** names the bench in snapshots: a save from another bench is never restored onto this one */
   bench: string;
   washBottles?: readonly { id: string; position: Vec3; orientation?: Quat }[];
-  /** pH meters, thermometers and pads of pH strips (issue 13) */
+  /** pH meters, thermometers and pads of pH strips */
   instruments?: readonly InstrumentSpec[];
-  /** ice cubes, marble chips, zinc granules, stir bars (issue 17) */
+  /** ice cubes, marble chips, zinc granules, stir bars */
   solids?: readonly BenchSolid[];
-  /** hot plates with a magnetic stirrer (issue 17) */
+  /** hot plates with a magnetic stirrer */
   plates?: readonly BenchPlate[];
 }
 
@@ -104,23 +104,23 @@ export class LabModel {
   readonly washBottles = new Map<string, WashBottle>();
   /** the funnels' container ids: each runs out through its stem every step (funnel.ts) */
   readonly funnels: string[] = [];
-  /** the burettes' stopcocks, by the burette's container id (issue 13) */
+  /** the burettes' stopcocks, by the burette's container id */
   readonly burettes = new Map<string, Burette>();
-  /** the volumetric pipettes and their fillers, by the pipette's container id (issue 13) */
+  /** the volumetric pipettes and their fillers, by the pipette's container id */
   readonly pipettes = new Map<string, Pipette>();
   /** inversions of each stoppered flask since the start or the last reset (the view draws each one, src/view/inversionView.ts) */
   readonly inversions = new Map<string, number>();
-  /** the pH meters, thermometers and pH strips (issue 13) */
+  /** the pH meters, thermometers and pH strips */
   readonly instruments: Instruments;
   /** tracer concentrations of tap water, per m³ */
   readonly tapWater: Float64Array;
-  /** the hot plates' magnetic stirrers (issue 17) */
+  /** the hot plates' magnetic stirrers */
   readonly stirrers: Stirrers;
-  /** the hot plates' heaters (issue 16, hotplate.ts) */
+  /** the hot plates' heaters (hotplate.ts) */
   readonly heaters: Heaters;
   private readonly clock: FixedStepClock;
   private readonly initial: LabSnapshot;
-  /** the delivery tubes the bench starts with (containers' gasTo; issue 16) */
+  /** the delivery tubes the bench starts with (containers' gasTo) */
   private readonly tubes: readonly (readonly [string, string])[];
   private readonly restPoses = new Map<string, [Vec3, Quat]>();
   private recorder: LabRecorder | null = null;
@@ -159,7 +159,7 @@ export class LabModel {
     this.tubes = spec.containers.filter((c) => c.gasTo).map((c) => [c.id, c.gasTo!] as const);
     for (const [from, into] of this.tubes) this.chemistry.setTube(from, into);
     this.instruments.temperatureOf = (id) => this.chemistry.container(id).heat?.temperature_C ?? ROOM_TEMPERATURE_C;
-    // the solids (issue 17): ice melts into the bench's water, at 0 °C and less the latent heat
+    // the solids: ice melts into the bench's water, at 0 °C and less the latent heat
     // it took from the liquid (the heat channel, heat.ts), so the glass cools by the tracers alone
     const melt = this.world.solids.meltConc;
     melt.set(this.tapWater);
@@ -295,7 +295,7 @@ export class LabModel {
   /**
    * Puts a delivery tube from glass `from` (closed by a bung that carries the tube) into the liquid
    * of `into`: the gas `from` releases — what it released so far and from now on — dissolves there
-   * (lab-chemistry.ts, issue 16); into null takes the tube out. False for an unknown glass, a tube
+   * (lab-chemistry.ts); into null takes the tube out. False for an unknown glass, a tube
    * into itself, or a run in which no liquid can release a gas.
    */
   setGasTube(from: string, into: string | null): boolean {
@@ -304,7 +304,7 @@ export class LabModel {
     return true;
   }
 
-  /** Drops a solid body into a glass: it is let go just over the glass's mouth (issue 17). False for an unknown solid or glass, or a melted one. */
+  /** Drops a solid body into a glass: it is let go just over the glass's mouth. False for an unknown solid or glass, or a melted one. */
   dropSolid(solid: string, into: string): boolean {
     const b = this.world.solids.body(solid);
     if (!b || !b.present || !this.world.hasContainer(into)) return false;
@@ -313,7 +313,7 @@ export class LabModel {
     return true;
   }
 
-  /** Lets go of a held solid body (posed by setPose): it falls with the speed it moved at (issue 17). */
+  /** Lets go of a held solid body (posed by setPose): it falls with the speed it moved at. */
   releaseSolid(solid: string): boolean {
     const b = this.world.solids.body(solid);
     if (!b) return false;
@@ -322,14 +322,14 @@ export class LabModel {
     return true;
   }
 
-  /** Sets a hot plate's magnetic stirrer, rpm (0 off; clamped to STIRRER_MAX_RPM). False for an unknown plate or a non-finite speed (issue 17). */
+  /** Sets a hot plate's magnetic stirrer, rpm (0 off; clamped to STIRRER_MAX_RPM). False for an unknown plate or a non-finite speed. */
   setStirrer(plate: string, rpm: number): boolean {
     if (!this.stirrers.plates.has(plate) || !Number.isFinite(rpm)) return false;
     this.recorder?.stirrer?.(plate, rpm);
     return this.stirrers.set(plate, rpm);
   }
 
-  /** Switches a hot plate's heater to `set_C` °C (clamped to PLATE_SET_RANGE_C) or off (null) (issue 16). False for an unknown plate or a non-finite setting. */
+  /** Switches a hot plate's heater to `set_C` °C (clamped to PLATE_SET_RANGE_C) or off (null). False for an unknown plate or a non-finite setting. */
   setHotplate(plate: string, set_C: number | null): boolean {
     if (!this.heaters.plates.has(plate) || (set_C !== null && !Number.isFinite(set_C))) return false;
     this.recorder?.hotplate?.(plate, set_C);

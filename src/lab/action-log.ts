@@ -1,4 +1,4 @@
-// The action log (issues 7 and 10): every input the lab model took, in order, and every fixed
+// The action log: every input the lab model took, in order, and every fixed
 // step, so a browser session (fuzzed or not) replays headless bit for bit (`meniscus replay
 // LOG.json`). The recorder is the model's own API (LabModel.record): nothing is patched, and
 // whichever layer wrote an input — hands, keys, the fuzzer, a script — it is logged once.
@@ -13,17 +13,17 @@
 //   [4, bottle, on]                     setSqueezing
 //   [5]                                 reset
 //   [6, k]                              restore snapshots[k]
-//   [7, burette, open]                  setStopcock (issue 13; logs without it replay as before)
-//   [8, pipette, mode]                  setSuction, mode indexing SUCTION_MODES (issue 13)
-//   [9, probe, glass | -1, x, h]        setProbe: a meter's or thermometer's probe into glass (or its holder, −1) at (x, h) m (issue 13)
-//   [10, meter, buffer]                 calibrateMeter: calibrated against a buffer of that pH (issue 13)
-//   [11, strips, glass]                 dip: a pH strip dipped into glass (issue 13)
-//   [12, flask]                         invert: a stoppered volumetric flask inverted once (issue 13)
-//   [20, solid, glass]                  dropSolid: a solid body dropped into a glass (issue 17)
-//   [21, solid]                         releaseSolid: a held solid let go (issue 17; holding it is setPose, op 0)
-//   [22, plate, rpm]                    setStirrer: a hot plate's magnetic stirrer (issue 17)
-//   [13, from, into | -1]               setGasTube: the gas from's liquid releases led into into's (or the tube out, −1) (issue 16)
-//   [14, plate, set_C | null]           setHotplate: a hot plate's heater set to set_C °C, or off (null) (issue 16)
+//   [7, burette, open]                  setStopcock (logs without it replay as before)
+//   [8, pipette, mode]                  setSuction, mode indexing SUCTION_MODES
+//   [9, probe, glass | -1, x, h]        setProbe: a meter's or thermometer's probe into glass (or its holder, −1) at (x, h) m
+//   [10, meter, buffer]                 calibrateMeter: calibrated against a buffer of that pH
+//   [11, strips, glass]                 dip: a pH strip dipped into glass
+//   [12, flask]                         invert: a stoppered volumetric flask inverted once
+//   [20, solid, glass]                  dropSolid: a solid body dropped into a glass
+//   [21, solid]                         releaseSolid: a held solid let go (holding it is setPose, op 0)
+//   [22, plate, rpm]                    setStirrer: a hot plate's magnetic stirrer
+//   [13, from, into | -1]               setGasTube: the gas from's liquid releases led into into's (or the tube out, −1)
+//   [14, plate, set_C | null]           setHotplate: a hot plate's heater set to set_C °C, or off (null)
 
 import type { Quat } from '../liquid/math/quat';
 import type { Vec3 } from '../liquid/math/vec3';

@@ -1,4 +1,4 @@
-// Runtime assertions of the model's invariants (issue 7 "?ea", after PhET's `assert &&
+// Runtime assertions of the model's invariants (after PhET's `assert &&
 // assert(…)` under `?ea`). Pure: reads a LiquidWorld and returns the first broken invariant, so
 // the browser (every frame under ?ea) and the headless replay (`meniscus replay`) check the
 // same things:
@@ -9,8 +9,8 @@
 //   - every container's volume within [0, its glass's total volume + CAPACITY_SLACK]: a glass
 //     filled past its lip holds the weir head for a few steps while it overflows;
 //   - a glass standing steady and upright holds no more than its capacity plus the meniscus
-//     bulge (and the head its inflow needs) for longer than 0.5 s (issue 11,
-//     src/liquid/overfill.ts); this one check keeps state per world across calls.
+//     bulge (and the head its inflow needs) for longer than 0.5 s
+//     (src/liquid/overfill.ts); this one check keeps state per world across calls.
 
 import { OverfillWatch } from '../liquid/overfill';
 import type { LiquidWorld } from '../liquid/world';

@@ -39,15 +39,15 @@ export interface BenchLayout {
   containers: readonly BenchContainerLayout[];
   droppers: readonly BenchDropperLayout[];
   rodId: string;
-  /** pH meters, thermometers, pH strips (issue 13) */
+  /** pH meters, thermometers, pH strips */
   instruments?: readonly InstrumentSpec[];
-  /** ice, marble chips, zinc granules, stir bars (issue 17) */
+  /** ice, marble chips, zinc granules, stir bars */
   solids?: readonly BenchSolid[];
-  /** hot plates with a stirrer (issues 16, 17) */
+  /** hot plates with a stirrer */
   plates?: readonly BenchPlate[];
 }
 
-/** The free bench's instruments (issue 13): a pH meter, a probe thermometer, a pad of pH strips. */
+/** The free bench's instruments: a pH meter, a probe thermometer, a pad of pH strips. */
 export const FREE_INSTRUMENTS: readonly InstrumentSpec[] = [
   { id: 'ph-meter', kind: 'ph-meter' },
   { id: 'thermometer', kind: 'thermometer' },

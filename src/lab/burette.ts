@@ -1,4 +1,4 @@
-// The burette's stopcock as a model object (issue 13). Flow through the opened stopcock and
+// The burette's stopcock as a model object. Flow through the opened stopcock and
 // the tip follows the orifice law on the head of liquid above the tip:
 //   Q = C_d · A(open) · √(2 g h),   A(open) = open · π d²/4,
 // with C_d = 0.61 (a sharp-edged orifice; docs/model.md "The burette") and d = 0.7 mm the

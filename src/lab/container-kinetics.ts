@@ -1,4 +1,4 @@
-// One container's slow processes (issue 16, docs/kinetics.md §Integration): the extents of the
+// One container's slow processes (docs/kinetics.md §Integration): the extents of the
 // run's RateProcesses (rate-channels.ts), advanced every fixed step and written into the
 // container's extent tracers, with the gas released counted in the container's gas account.
 //
@@ -21,7 +21,7 @@ import type { Container } from '../liquid/container';
 import type { RateChannels } from './rate-channels';
 import { Degassing, P_ATM, R_GAS } from '../chem/kinetics/gases';
 
-/** A container's gases in the report (issue 16). */
+/** A container's gases in the report. */
 export interface GasReport {
   /** mol of each gas this liquid released into the air above it (not led elsewhere by a tube) */
   gas_mol: Record<string, number>;

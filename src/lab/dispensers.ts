@@ -1,4 +1,4 @@
-// The lab's dispensers as model objects (issue 10): a dropper bottle, a wash bottle and the
+// The lab's dispensers as model objects: a dropper bottle, a wash bottle and the
 // tap. Each knows how it releases liquid — where, how fast, how much, of what — so a drop from
 // the learner's hand and a drop from a script (`drip`) are the same drop. Poses are in model
 // coordinates (SI m, bench top y = 0); the input layer and the script driver set them through

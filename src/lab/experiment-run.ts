@@ -32,7 +32,7 @@ export function experimentModel(experiment: Experiment, opts: RunOptions = {}): 
     droppers: experiment.droppers.map((d) => ({ id: d.id, solution: d.solution, concM: d.concM, color: d.color, dropVolume: d.dropVolume, position: d.pose.position, orientation: d.pose.quaternion })),
     rods: experiment.rods.map((r) => ({ id: r.id, position: r.pose.position, orientation: r.pose.quaternion, radius: r.radius, length: r.length })),
     faucet: { position: new Vec3(...DEFAULT_FAUCET_POSITION), flow: 0 },
-    // ice melts into the bench's water (issue 17)
+    // ice melts into the bench's water
     water: experiment.actions.some((a) => a.kind === 'faucet') || experiment.solids.some((s) => s.kind === 'ice'),
     solids: experiment.solids.map((s) => ({ id: s.id, kind: s.kind, size: s.size, position: s.position })),
     plates: experiment.hotplates.map((h) => ({ id: h.id, position: h.position })),

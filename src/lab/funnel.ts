@@ -1,4 +1,4 @@
-// The funnel that fills a burette (issue 13, docs/model.md "The funnel"). A funnel is a glass
+// The funnel that fills a burette (docs/model.md "The funnel"). A funnel is a glass
 // open at both ends: liquid poured into its cone runs out through its stem, always, by the
 // orifice law Q = C_d·(π d²/4)·√(2 g h) on the head h of its liquid above the stem's end (or,
 // when the stem's end is under another glass's liquid, above that liquid's surface), with

@@ -1,4 +1,4 @@
-// Heat and temperature of the liquid (issue 16; docs/chemistry-in-the-liquid.md "Heat"). The
+// Heat and temperature of the liquid (docs/chemistry-in-the-liquid.md "Heat"). The
 // liquid carries one more conserved tracer, its enthalpy H (J) counted relative to pure water
 // and the free components at 25 °C:
 //

@@ -1,5 +1,5 @@
-// The hot plates' heaters (issue 16; docs/chemistry-in-the-liquid.md "Heat"): each plate of the
-// bench (the same plates whose magnetic stirrers solids-lab.ts runs, issue 17) has a heater that is
+// The hot plates' heaters (docs/chemistry-in-the-liquid.md "Heat"): each plate of the
+// bench (the same plates whose magnetic stirrers solids-lab.ts runs) has a heater that is
 // off or on at a set temperature. Its ceramic top follows the setting with a first-order lag
 // (PLATE_TAU_S: a plate takes minutes to come up to temperature and stays hot for minutes after
 // it is switched off — the view's HOT warning); a glass standing on the top (upright, its base

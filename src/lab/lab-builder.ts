@@ -3,7 +3,7 @@
 // (primaries.ts) — each container's initial contents, each dropper's solution and the water of
 // the faucet (and wash bottle) — carried as tracers 3 + j; LabChemistry makes each container's
 // colours follow its chemistry; the slow processes whose reactants the primaries hold get one
-// extent channel each after the primaries (rate-channels.ts, issue 16), and the liquid's heat is
+// extent channel each after the primaries (rate-channels.ts), and the liquid's heat is
 // the last channel (heat.ts). LabModel (LabModel.ts) wraps what this builds. Units: SI, mol, J.
 
 import * as pm from '../liquid/math/portable';
@@ -33,7 +33,7 @@ export interface BenchContainer {
   color: string | null;
   /** the colour clear liquid arriving here is drawn with (the file's `inflow_color`), or null */
   inflowColor?: string | null;
-  /** a bung with a delivery tube into this other glass: the gas this liquid releases dissolves there (issue 16), or null */
+  /** a bung with a delivery tube into this other glass: the gas this liquid releases dissolves there, or null */
   gasTo?: string | null;
   gridN?: number;
 }
@@ -58,7 +58,7 @@ export interface BenchSpec {
   faucet: { position: Vec3; flow: number };
   /** register tap water as a primary (the faucet and the wash bottle pour it) */
   water: boolean;
-  /** the solids on the bench: the surface reactions of their kinds get channels (issues 16/17) */
+  /** the solids on the bench: the surface reactions of their kinds get channels */
   solids?: readonly { kind: string }[];
   sinks?: readonly { id: string; min: Vec3; max: Vec3 }[];
   dt?: number;
@@ -66,7 +66,7 @@ export interface BenchSpec {
   gridN?: number;
   /** the bench top the puddle lies on (default: the free bench's, layout.ts) */
   benchTop?: PuddleSpec;
-  /** paper towels (issue 17, liquid/films/towel.ts) */
+  /** paper towels (liquid/films/towel.ts) */
   towels?: readonly { id: string; position: Vec3; orientation: Quat }[];
 }
 
@@ -79,7 +79,7 @@ export interface LabBench {
   readonly chemistry: LabChemistry;
   /** the slow processes the run carries (extent channels after the primaries) */
   readonly rates: RateChannels;
-  /** the heat channel (the last tracer; heat.ts, issue 16) */
+  /** the heat channel (the last tracer; heat.ts) */
   readonly heat: HeatChannel;
   /** primary index per container id, dropper id and 'water' (−1: none) */
   readonly primaryOf: ReadonlyMap<string, number>;

@@ -116,11 +116,11 @@ export const SINK = {
 
 export const BENCH = { minX: -0.75, maxX: 0.55, minZ: -0.3, maxZ: 0.3, thickness: 0.04 };
 
-/** The paper towel (issue 17, liquid/films/towel.ts): folded on the bench at the front right, near the sink; lying on the bench it soaks up what it lies in. */
+/** The paper towel (liquid/films/towel.ts): folded on the bench at the front right, near the sink; lying on the bench it soaks up what it lies in. */
 export const TOWEL = { id: 'towel', name: { key: 'glass.towel' } as Label, position: [0.44, 0.004, 0.2] as [number, number, number] };
 
 /**
- * The solids on the free bench (issue 17): two ice cubes, a marble chip, a zinc granule, a stir bar
+ * The solids on the free bench: two ice cubes, a marble chip, a zinc granule, a stir bar
  * and an iron nail in a row in front of the glassware at the left, in front of the pH chart (not on
  * it); [id, kind, size m, centre].
  */
@@ -133,7 +133,7 @@ export const FREE_SOLIDS: readonly { id: string; kind: SolidKind; size: number; 
   { id: 'iron-nail', kind: 'iron', size: 0.05, position: [-0.125, 0.0015, 0.25] },
 ];
 
-/** The hot plate with its magnetic stirrer (issues 16, 17): the centre of its 8 mm high top, at the front left. */
+/** The hot plate with its magnetic stirrer: the centre of its 8 mm high top, at the front left. */
 export const HOTPLATE = { id: 'hotplate', name: { key: 'glass.hotplate' } as Label, position: [-0.42, 0.008, 0.2] as [number, number, number], thickness: 0.008 };
 
 /** How high a dragged object is lifted above the bench, m. */

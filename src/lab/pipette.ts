@@ -1,4 +1,4 @@
-// The volumetric pipette with its filler as a model object (issue 13). The filler's modes:
+// The volumetric pipette with its filler as a model object. The filler's modes:
 // 'draw' sucks liquid up through the tip at PIPETTE_DRAW_RATE from the glass whose liquid the tip
 // is in (LiquidWorld.transfer); 'to-mark' does the same and stops when the meniscus bottom is on
 // the ring mark (the careful hand that closes the filler's valve; the script's filler); 'hold'

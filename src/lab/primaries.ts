@@ -2,7 +2,7 @@
 // run is a mix of them — each container's initial contents, each dropper's solution, the
 // faucet's water. The world carries K = 3 + P + N tracers: 0..2 the dye (dye.ts), 3 + j the volume
 // (m³) of primary j, then N named channels registered after the primaries (addChannel: a slow
-// process's extent, mol, issue 16 / docs/kinetics.md; other well-mixed quantities). Equilibrium
+// process's extent, mol, docs/kinetics.md; other well-mixed quantities). Equilibrium
 // never changes component totals; a slow process does, by ν per mol of its extent ξ, so a
 // container's chemistry is Σ_j V_j · c_j + Σ_r ξ_r · ν_r. Only the dye and the primaries ride on
 // the colour lattices (latticeChannels); named channels are carried well mixed. Equal primaries

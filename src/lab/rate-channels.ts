@@ -1,4 +1,4 @@
-// Which slow processes a run carries (issue 16, docs/kinetics.md): of the registry
+// Which slow processes a run carries (docs/kinetics.md): of the registry
 // (src/chem/kinetics RATE_PROCESSES), those whose required components some primary of the run
 // holds, each given one extent tracer channel (mol) on the PrimaryTable, named 'extent:<id>'.
 // A bench without carbonate, ammonia, … carries no extra channel. Also the gases those processes

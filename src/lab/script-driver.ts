@@ -1,4 +1,4 @@
-// The one script driver (issue 10): a compiled experiment's pose tracks and timed events,
+// The one script driver: a compiled experiment's pose tracks and timed events,
 // written into a LabModel through its inputs before each fixed step — the same path the
 // learner's hands take. It serves `meniscus run`, the lessons' headless play-through and the
 // browser's ?replay, so a script drips, pours and runs the tap the same way in all three.

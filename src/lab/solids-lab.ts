@@ -1,4 +1,4 @@
-// The solids on a bench (issue 17, docs/model.md "Beyond the paper: solids in the liquid"): the
+// The solids on a bench (docs/model.md "Beyond the paper: solids in the liquid"): the
 // bodies the bench starts with (ice cubes, marble chips, zinc granules, stir bars) and the
 // magnetic stirrers of the hot plates, as the lab model holds them. Before each world step the
 // stirrers tell the world which glass stands on a running plate (solids.stirrerRpm); the report

@@ -1,4 +1,4 @@
-// The volumetric flask's stopper (issue 13): a stoppered flask is mixed by inverting it. The
+// The volumetric flask's stopper: a stoppered flask is mixed by inverting it. The
 // liquid model does not turn the flask over (its particles would pour out through the neck: the
 // stopper is not a wall of the world); one inversion is a model input that moves every cell of the
 // flask's colour lattices half way to the mix of the whole (ContainerMixing.blend), keeping the

@@ -1,4 +1,4 @@
-// Keeps the event log the checks need beside the lab report (issue 6): drops released,
+// Keeps the event log the checks need beside the lab report: drops released,
 // volume in and out of each container, seconds stirred, and writes the notebook's drops,
 // volumes moved and pH readings. Feed it the same way headless and in the browser: `drop()`
 // when a dropper releases a drop, `sample(report)` every so often (e.g. 4 times a second).
@@ -17,7 +17,7 @@ export interface LabTrackerOptions {
 }
 
 export class LabTracker {
-  // null-prototype tables keyed by container and dropper ids (issue 18)
+  // null-prototype tables keyed by container and dropper ids
   private readonly drops: Record<string, number> = Object.create(null);
   private readonly added: Record<string, number> = Object.create(null);
   private readonly removed: Record<string, number> = Object.create(null);

@@ -1,4 +1,4 @@
-// The lesson player model (issue 6): which step the learner is on, the hints shown, the
+// The lesson player model: which step the learner is on, the hints shown, the
 // answers and their results, the score and pass/fail. No DOM: the desktop side panel, the VR
 // panel and the LMS clients all follow it through `subscribe`. Feed it observations of the lab
 // (`observe`) and the learner's actions (`showHint`, `answer`, `finish`). `snapshot()` and
@@ -68,10 +68,10 @@ const Snapshot = z.strictObject({
   hints: z.record(z.string(), z.number().int().min(0)),
   answers: z.record(z.string(), z.strictObject({ value: z.union([z.number(), z.string()]), correct: z.boolean(), attempts: z.number().int().min(1) })),
   finished: z.boolean(),
-  /** the graduated glasses' readings when each step was done, and at the start, mL (issue 13; absent in older saves) */
+  /** the graduated glasses' readings when each step was done, and at the start, mL (absent in older saves) */
   readings: z.record(z.string(), z.record(z.string(), z.number())).optional(),
   readings_start: z.record(z.string(), z.number()).optional(),
-  /** each glass's liquid temperature when first observed, °C (temperature_rise answers, issue 16; absent in older saves) */
+  /** each glass's liquid temperature when first observed, °C (temperature_rise answers; absent in older saves) */
   temperatures_start: z.record(z.string(), z.number()).optional(),
 });
 export type PlayerSnapshot = z.infer<typeof Snapshot>;
@@ -83,18 +83,18 @@ export class LessonPlayer {
   readonly passAt: number;
   private lang: Lang;
   private readonly done = new Map<string, number>();
-  // null-prototype tables keyed by step and question ids (issue 18)
+  // null-prototype tables keyed by step and question ids
   private readonly hints: Record<string, number> = Object.create(null);
   private readonly answers: Record<string, AnswerRecord> = Object.create(null);
   private finished = false;
   private readonly listeners = new Set<PlayerListener>();
   private readonly notebook?: Notebook;
   private lastTime = 0;
-  /** the graduated glasses' true readings at the last observation, and when each step was done, mL (reading answers, issue 13) */
+  /** the graduated glasses' true readings at the last observation, and when each step was done, mL (reading answers) */
   private readonly readingsNow: Record<string, number> = Object.create(null);
   private readonly readingsAt: Record<string, Record<string, number>> = Object.create(null);
   private readingsStart: Record<string, number> | null = null;
-  /** each glass's liquid temperature when first seen with liquid, and now, °C (temperature_rise answers, issue 16) */
+  /** each glass's liquid temperature when first seen with liquid, and now, °C (temperature_rise answers) */
   private readonly temperaturesStart: Record<string, number> = Object.create(null);
   private readonly temperaturesNow: Record<string, number> = Object.create(null);
 

@@ -1,4 +1,4 @@
-// One learner doing one lesson (or exploring freely) on a running LabModel (issues 6 and 10):
+// One learner doing one lesson (or exploring freely) on a running LabModel:
 // the one session class, the same headless (playThrough, `meniscus lesson`) and in the
 // browser (the app's panels and VR board subscribe to it). It owns the player, the notebook
 // and the tracker; it hears the model's drops, and every SAMPLE_EVERY_S of lab time — counted
@@ -49,7 +49,7 @@ export class LessonSession {
   }
 
   /**
-   * "Start again" (issue 14), after the model itself was reset: the event log, the notebook and
+   * "Start again", after the model itself was reset: the event log, the notebook and
    * the player's progress are cleared, then the reset bench is sampled as a fresh start.
    */
   restart(): void {

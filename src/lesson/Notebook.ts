@@ -1,7 +1,7 @@
-// The lab notebook (issue 6): a timestamped log of actions and measurements (drops, volume
+// The lab notebook: a timestamped log of actions and measurements (drops, volume
 // moved, pH readings, steps done, answers), exported as CSV or JSON, and the titration curve
 // (pH against the volume added) read from it. Observable: the notebook panel's live plot
-// subscribes. Credentials and launch parameters never go in here (issue 7).
+// subscribes. Credentials and launch parameters never go in here.
 
 export type NotebookKind = 'drop' | 'moved' | 'pH' | 'step' | 'answer' | 'hint' | 'note';
 

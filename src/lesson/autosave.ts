@@ -1,4 +1,4 @@
-// Lesson progress autosave (issue 6 "nothing is lost"; issue 7 corrupt storage): the player's
+// Lesson progress autosave, so that nothing is lost: the player's
 // snapshot and the notebook go to a key-value store (IndexedDB in the browser) after every
 // change, and come back after a reload or a crash. Saved data that cannot be restored is set
 // aside under another key, with a message for the learner (i18n key `lesson.corruptSave`), and

@@ -1,4 +1,4 @@
-// Completion checks: pure predicates over a LabObservation (issue 6). Each returns whether it
+// Completion checks: pure predicates over a LabObservation. Each returns whether it
 // holds and, when it does not, a short reason for the teacher's debugging and the test logs.
 
 import type { LabObservation } from './observation';

@@ -1,4 +1,4 @@
-// Lessons (issue 6): the file format (schema.ts, load.ts), completion checks (checks.ts) over a
+// Lessons: the file format (schema.ts, load.ts), completion checks (checks.ts) over a
 // LabObservation (observation.ts, LabTracker.ts), the LessonPlayer model, the lab Notebook,
 // hidden unknowns (unknowns.ts) and the headless play-through (playThrough.ts). Pure TS, no DOM.
 

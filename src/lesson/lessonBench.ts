@@ -1,4 +1,4 @@
-// A lesson's bench and script as the lab model runs them (issue 10): the learner's apparatus
+// A lesson's bench and script as the lab model runs them: the learner's apparatus
 // (the lesson's experiment with their unknowns, without the script) laid out as the app's
 // bench, and the lesson's own script as a ScriptDriver. The browser (?lesson, ?replay), the
 // headless play-through and `meniscus lesson` build both here, so a lesson replays the same

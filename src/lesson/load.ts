@@ -45,7 +45,7 @@ export function parseLessonValue(value: unknown, fileName: string): Lesson {
   const add = (path: PropertyKey[], message: string) => issues.push({ path: formatPath(path), message });
 
   // 3. the bench, with the unknowns at their midpoints, and the script, through the experiment loader
-  // null prototype: an id never reads an inherited property (issue 18; ids are also restricted)
+  // null prototype: an id never reads an inherited property (ids are also restricted)
   const mid: Record<string, number> = Object.create(null);
   for (const u of d.unknowns ?? []) mid[u.id] = (u.min + u.max) / 2;
   try {

@@ -1,4 +1,4 @@
-// What a completion check sees (issue 6): the lab report (the same object the CLI prints and
+// What a completion check sees: the lab report (the same object the CLI prints and
 // the browser test hook returns) and a small event log kept beside it. The headless runner and
 // the browser both build one with a LabTracker, so the same checks run in both.
 
@@ -17,12 +17,12 @@ export interface LabReportLike {
   time_s: LabReport['time_s'];
   containers: Readonly<Record<string, ContainerObservation>>;
   totals: Pick<LabReport['totals'], 'spilled_mL'> & Partial<Pick<LabReport['totals'], 'in_flight_mL'>>;
-  /** the instruments (issue 13); absent in observations made without them */
+  /** the instruments; absent in observations made without them */
   instruments?: {
     ph_meters: Readonly<Record<string, Pick<LabReport['instruments']['ph_meters'][string], 'pH' | 'calibrated' | 'last_in'>>>;
-    /** the probe thermometers (issue 16): their glass and reading */
+    /** the probe thermometers: their glass and reading */
     thermometers?: Readonly<Record<string, LabReport['instruments']['thermometers'][string]>>;
-    /** the pads of pH strips (issue 13): the last strip's glass, its chart pH, strips used */
+    /** the pads of pH strips: the last strip's glass, its chart pH, strips used */
     ph_strips?: Readonly<Record<string, Pick<LabReport['instruments']['ph_strips'][string], 'in' | 'chart_pH' | 'used'>>>;
   };
 }

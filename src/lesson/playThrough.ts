@@ -1,4 +1,4 @@
-// A lesson's headless play-through (issue 6, tests, `meniscus lesson`): the lesson's script
+// A lesson's headless play-through (for the tests and `meniscus lesson`): the lesson's script
 // drives the learner's bench — the same LabModel and ScriptDriver the browser's ?replay uses
 // (lessonBench.ts) — while the LessonSession samples the model and checks each step, as it
 // does in the browser. Then the script's answers are given. The result says whether the

@@ -1,4 +1,4 @@
-// The zod schema of a lesson file (issue 6, lesson files). A lesson extends the experiment
+// The zod schema of a lesson file (lesson files). A lesson extends the experiment
 // format: `apparatus` is an experiment's containers, droppers and rods (the schema pieces of
 // src/experiment, unchanged), and `script` is a list of its actions. Text the learner reads is
 // given in both languages, `{ "ja": …, "en": … }`. Objects are strict, so a typo is an error
@@ -57,19 +57,19 @@ export const Check: z.ZodType<CheckData> = z.lazy(() =>
         }),
       }),
       z.strictObject({
-        /** the liquid's temperature in a glass (issue 16), °C; with `thermometer`, that probe thermometer is in the glass and reads min_C..max_C */
+        /** the liquid's temperature in a glass, °C; with `thermometer`, that probe thermometer is in the glass and reads min_C..max_C */
         temperature: z.strictObject({ container: Id, thermometer: Id.optional(), min_C: num(-50, 500, '°C').optional(), max_C: num(-50, 500, '°C').optional() }),
       }),
       z.strictObject({
-        /** a pH strip (issue 13): the last strip from pad `strips` was dipped in `container`, and the printed chart's pH it matches is min_pH..max_pH */
+        /** a pH strip: the last strip from pad `strips` was dipped in `container`, and the printed chart's pH it matches is min_pH..max_pH */
         dip: z.strictObject({ strips: Id, container: Id.optional(), min_pH: num(0, 14).optional(), max_pH: num(0, 14).optional() }),
       }),
       z.strictObject({
-        /** the gas a glass's liquid has released in all (issue 16; also what a delivery tube led away), mmol */
+        /** the gas a glass's liquid has released in all (also what a delivery tube led away), mmol */
         gas: z.strictObject({ container: Id, id: z.enum(GAS_IDS as [string, ...string[]], { error: typeError(`expected a gas: ${GAS_IDS.join(', ')}`) }), min_mmol: num(0, 1e6, 'mmol').optional(), max_mmol: num(0, 1e6, 'mmol').optional() }),
       }),
       z.strictObject({
-        /** a funnel (issue 13) stands in the glass `in` (its stem in that glass's mouth), or, with `in` null, in none: taken out */
+        /** a funnel stands in the glass `in` (its stem in that glass's mouth), or, with `in` null, in none: taken out */
         funnel: z.strictObject({ container: Id, in: z.union([Id, z.null()], { error: typeError('expected a container id, or null for none') }) }),
       }),
       z.strictObject({ all: z.array(Check).min(1, 'expected at least one check').max(16, 'expected at most 16 checks') }),
@@ -89,15 +89,15 @@ export type CheckData =
   | { spilled: { max_mL: number } }
   | { drops: { dropper: string; min: number } }
   | { added: { container: string; min_mL?: number; max_mL?: number } }
-  /** a pH meter (issue 13): calibrated with at least `calibrated` points, its probe in (or last in) `container`, showing min..max */
+  /** a pH meter: calibrated with at least `calibrated` points, its probe in (or last in) `container`, showing min..max */
   | { meter: { meter: string; calibrated?: number; container?: string; min?: number; max?: number } }
-  /** the liquid's temperature in a glass, °C; with `thermometer`, that thermometer's probe is in it and reads min_C..max_C (issue 16) */
+  /** the liquid's temperature in a glass, °C; with `thermometer`, that thermometer's probe is in it and reads min_C..max_C */
   | { temperature: { container: string; thermometer?: string; min_C?: number; max_C?: number } }
-  /** a pH strip from pad `strips` last dipped in `container`, its chart pH min_pH..max_pH (issue 13) */
+  /** a pH strip from pad `strips` last dipped in `container`, its chart pH min_pH..max_pH */
   | { dip: { strips: string; container?: string; min_pH?: number; max_pH?: number } }
-  /** the gas `id` the glass's liquid has released in all, mmol (issue 16) */
+  /** the gas `id` the glass's liquid has released in all, mmol */
   | { gas: { container: string; id: string; min_mmol?: number; max_mmol?: number } }
-  /** funnel `container` stands in glass `in`, or (null) in none (issue 13) */
+  /** funnel `container` stands in glass `in`, or (null) in none */
   | { funnel: { container: string; in: string | null } }
   | { all: CheckData[] }
   | { any: CheckData[] };
@@ -119,12 +119,12 @@ const Tolerance = z.strictObject({
 });
 
 /**
- * A graduated glass's true reading (issue 13: the report's reading_mL): when the learner answers;
+ * A graduated glass's true reading (the report's reading_mL): when the learner answers;
  * with `at_step`, when that step was done; with `at_start`, at the lesson's start (an initial reading).
  */
 export const ReadingAnswer = z.strictObject({ reading: Id, at_step: Id.optional(), at_start: z.literal(true).optional() });
 
-/** How much a glass's liquid has warmed since the lesson's start (issue 16): its temperature now less then, °C (negative: cooled). */
+/** How much a glass's liquid has warmed since the lesson's start: its temperature now less then, °C (negative: cooled). */
 export const TemperatureRiseAnswer = z.strictObject({ temperature_rise: Id });
 
 /** A number, the value of a hidden unknown (the learner's own), a glass's reading, or its liquid's temperature rise. */
@@ -197,7 +197,7 @@ export const LessonFile = z.strictObject({
   introduction: Localized(),
   /** "guided": do the steps in order; "explore": no steps, the bench is free */
   mode: z.enum(['guided', 'explore'], { error: typeError('expected "guided" or "explore"') }).optional(),
-  /** whether the HUD shows the glasses' volumes (issue 13; default: off when a question asks for a reading, on otherwise) */
+  /** whether the HUD shows the glasses' volumes (default: off when a question asks for a reading, on otherwise) */
   show_volume: z
     .boolean({ error: typeError('expected true or false') })
     .optional()

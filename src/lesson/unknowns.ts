@@ -1,4 +1,4 @@
-// Hidden unknowns (issue 6): the teacher fixes a range, each learner draws a value from a
+// Hidden unknowns: the teacher fixes a range, each learner draws a value from a
 // seed (e.g. the LMS registration or the learner's id). The draw is a pure function of
 // (seed, lesson id, unknown id), so it is reproducible, and different seeds give different
 // values. PRNG: mulberry32 seeded with a 32-bit FNV-1a hash.
@@ -37,7 +37,7 @@ export function drawUnknown(u: UnknownData, seed: string, lessonId: string): num
 }
 
 export function drawUnknowns(unknowns: readonly UnknownData[], seed: string, lessonId: string): Record<string, number> {
-  // null prototype: no id reads or replaces an inherited property (issue 18)
+  // null prototype: no id reads or replaces an inherited property
   const out: Record<string, number> = Object.create(null);
   for (const u of unknowns) out[u.id] = drawUnknown(u, seed, lessonId);
   return out;

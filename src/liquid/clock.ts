@@ -1,4 +1,4 @@
-// The one clock (issue 10): a frame's wall time turned into whole fixed steps through an
+// The one clock: a frame's wall time turned into whole fixed steps through an
 // accumulator, with the one frame clamp, so a hidden tab or a stall never takes a giant step
 // and the physics never depends on the frame rate. The lab model (src/lab/LabModel.ts) runs
 // every step of the app, the CLI and the replays through it. Units: s.

@@ -228,7 +228,7 @@ export class ContainerMixing {
   }
 
   /**
-   * One inversion of a stoppered glass (issue 13): every cell of both lattices moves a fraction
+   * One inversion of a stoppered glass: every cell of both lattices moves a fraction
    * f of the way to the mix of the whole (ΣQ/ΣP over both), which keeps ΣQ over both; f = 1
    * leaves it uniform. Allocates nothing.
    */

@@ -1,4 +1,4 @@
-// How full a glass may be (issue 11; the `?ea` bound): liquid above the lowest point of the
+// How full a glass may be (the `?ea` bound): liquid above the lowest point of the
 // rim leaves at the weir rate, so a glass holds no more than its capacity at its tilt plus a
 // meniscus bulge: a layer BULGE_HEIGHT deep over the free surface, plus a spout's notch (the
 // notch alone passes only a few mL/s, so the liquid stands to the plain rim), plus the head

@@ -21,7 +21,7 @@ export interface ContainerReport {
   vortex: { direction: 'cw' | 'ccw' | null; omega: number; a_mm: number; dip_mm: number };
   /** the conserved sums over both lattices (P, Q), and of the surface lattice and the interior plane apart (weights in mL, colour masses in optical density·mL, see dye.ts) */
   color_mass: { P: number; Q: number[]; surface_P: number; surface_Q: number[]; plane_P: number; plane_Q: number[]; injected_P: number; injected_Q: number[]; extracted_P: number; extracted_Q: number[] };
-  /** cumulative volume that left over the rim, that arrived (absorbed), and of this glass's outflow that landed on the bench, mL (issue 11) */
+  /** cumulative volume that left over the rim, that arrived (absorbed), and of this glass's outflow that landed on the bench, mL */
   outflow_mL: number;
   inflow_mL: number;
   spilled_from_mL: number;
@@ -30,15 +30,15 @@ export interface ContainerReport {
   /** the glass's pose: its base centre (mm, y up, bench at 0) and its axis' azimuth of tilt (deg; tilt_deg is the tilt) */
   position_mm: [number, number, number];
   tilt_azimuth_deg: number;
-  /** liquid on the outside of the glass: its wall film and hanging drops, mL; drops it has let fall (issue 17, films/wall-film.ts) */
+  /** liquid on the outside of the glass: its wall film and hanging drops, mL; drops it has let fall (films/wall-film.ts) */
   film_mL: number;
   drips: number;
-  /** liquid left on the inner wall above the surface, draining back (issue 17, films/inner-film.ts), mL; 0 for volumetric glass */
+  /** liquid left on the inner wall above the surface, draining back (films/inner-film.ts), mL; 0 for volumetric glass */
   inner_film_mL: number;
-  /** the share of the last step's outflow that dribbled down the outside (0..1), and whether a glass rod held at the lip guided it (issue 17) */
+  /** the share of the last step's outflow that dribbled down the outside (0..1), and whether a glass rod held at the lip guided it */
   dribbling: number;
   rod_guided: boolean;
-  /** graduated glass (issue 13): the true reading of its scale at the meniscus bottom, mL (a burette reads down from 0 at the top); null for glass without a graduated scale */
+  /** graduated glass: the true reading of its scale at the meniscus bottom, mL (a burette reads down from 0 at the top); null for glass without a graduated scale */
   reading_mL: number | null;
 }
 
@@ -52,18 +52,18 @@ export interface WorldReport {
     in_containers_mL: number;
     in_flight_mL: number;
     spilled_mL: number;
-    /** spilled_mL split (issue 17): on the bench (the puddle and the towels), run or fallen onto the floor, run off or wrung out into the sink */
+    /** spilled_mL split: on the bench (the puddle and the towels), run or fallen onto the floor, run off or wrung out into the sink */
     on_bench_mL: number;
     on_floor_mL: number;
     in_sink_mL: number;
-    /** in the glasses' outer wall films and hanging drops (issue 17) */
+    /** in the glasses' outer wall films and hanging drops */
     on_glass_mL: number;
-    /** the solids' water (issue 17: an ice cube as the water it melts to), mL */
+    /** the solids' water (an ice cube as the water it melts to), mL */
     in_solids_mL: number;
     drained_mL: number;
     drift_mL: number;
   };
-  /** the paper towels (issue 17): what each holds, has soaked up and has been wrung out of, mL */
+  /** the paper towels: what each holds, has soaked up and has been wrung out of, mL */
   towels: Record<string, { held_mL: number; soaked_mL: number; wrung_mL: number; position_mm: [number, number, number] }>;
   diagnostics: {
     nan_count: number;
@@ -109,7 +109,7 @@ function readingMl(c: LiquidWorld['containers'][number]): number | null {
 }
 
 export function worldReport(world: LiquidWorld): WorldReport {
-  // null prototype: a container id is never an inherited name (issue 18; ids are also restricted)
+  // null prototype: a container id is never an inherited name (ids are also restricted)
   const containers: Record<string, ContainerReport> = Object.create(null);
   for (let ci = 0; ci < world.containers.length; ci++) {
     const c = world.containers[ci];

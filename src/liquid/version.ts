@@ -1,7 +1,7 @@
 // The liquid model's version: raised whenever a change to the physics makes the same inputs
 // give different numbers (MODEL.md's model as implemented here). Action logs carry it, so a log
 // recorded with an older model still replays, but its totals are compared with the browser's
-// only when the versions match. 1: the model of issues 2–7; 2: issue 11 (rim overflow, the
-// rim-integrated weir, damping from the boundary layers); 3: issues 16–17 (temperature, gas,
-// redox, wall films, puddles and solids in the liquid).
+// only when the versions match. 1: the first model; 2: rim overflow, the rim-integrated weir,
+// damping from the boundary layers; 3: temperature, gas, redox, wall films, puddles and solids
+// in the liquid.
 export const MODEL_VERSION = 3;

@@ -1,4 +1,4 @@
-// The cmi5 client (issues 6, 14): launched with cmi5 parameters (cmi5 §8.1), it fetches the auth
+// The cmi5 client: launched with cmi5 parameters (cmi5 §8.1), it fetches the auth
 // token (§8.2), strips the parameters from the URL, reads the LMS's LaunchData (§10) and the
 // learner's preferences (§11) before `initialized`, and reports the LessonPlayer to the LRS:
 // `initialized` first, `progressed` per step, `answered` per answer (a full cmi.interaction),
@@ -7,7 +7,7 @@
 // learner's progress and which results were sent, so a relaunch resumes and never sends
 // `completed` or `passed` twice in a registration (§9.3.3, §9.3.4). The credential lives only
 // inside this object's xAPI transports (closures): it is not stored, logged, put in a URL or
-// serialised (toJSON leaves it out) — issue 7.
+// serialised (toJSON leaves it out).
 
 import type { LessonPlayer, PlayerEvent } from '../lesson/LessonPlayer';
 import type { KeyValueStore } from '../storage/kv';

@@ -1,11 +1,11 @@
-// The statement outbox (issue 6 "statements queue offline"; issue 7 LRS faults). Statements are
+// The statement outbox: statements queue while offline and through LRS faults. Statements are
 // persisted before they are sent, sent one at a time in order, and removed only when the LRS
 // has them: 2xx, or 409 (xAPI ids are ours, so a 409 means an earlier try that seemed to fail
 // did land). Network errors, timeouts, 401, 429 and 5xx are retried with exponential backoff and
 // jitter; nothing is lost, and the id makes every retry idempotent, so nothing is duplicated.
 // A 400, 403, 404, 413 or 422 (the LRS refuses this statement, or this request, and a retry
 // would get the same answer) would block the queue forever, so that statement is set aside in
-// `rejected` (kept, reported through onRejected) and the rest go on (issue 14). Statements an
+// `rejected` (kept, reported through onRejected) and the rest go on. Statements an
 // earlier session left can be set aside on open (`open(keep)`): cmi5 sessions are not revived.
 
 import { HttpError } from './http';

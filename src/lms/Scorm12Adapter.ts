@@ -1,4 +1,4 @@
-// SCORM 1.2 runtime adapter (issues 6, 14): finds the LMS's `API` object (the window, its
+// SCORM 1.2 runtime adapter: finds the LMS's `API` object (the window, its
 // parents, the opener), and reports the LessonPlayer: cmi.core.lesson_status (incomplete →
 // passed or failed; browsed in browse mode; nothing in review mode), cmi.core.score.raw/min/max
 // (0–100), cmi.core.lesson_location (the current step), cmi.interactions (one per answer, with

@@ -1,4 +1,4 @@
-// Learning platforms (issues 6, 14): cmi5/xAPI (Cmi5Client over an Outbox that retries with backoff
+// Learning platforms: cmi5/xAPI (Cmi5Client over an Outbox that retries with backoff
 // and deduplicates by statement id) and SCORM 1.2 (Scorm12Adapter). See docs/lms.md.
 export { AU_STATE_ID, type AuState, Cmi5Client, type Cmi5Options, fetchAuthToken, type ResultsSent } from './Cmi5Client';
 export { type FetchLike, fetchAdapter, HttpError, xapiClient, xapiDocuments } from './http';

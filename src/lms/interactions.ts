@@ -1,4 +1,4 @@
-// A lesson question as an xAPI cmi.interaction (issue 14 "full interactions"; xAPI 1.0.3
+// A lesson question as an xAPI cmi.interaction (xAPI 1.0.3
 // §2.4.4.1 Interaction Activities): the choices with their texts, and the correct-responses
 // pattern for this learner — the choice id, or the numeric range "min[:]max" that the player
 // accepts around the learner's own unknown (its tolerance included).

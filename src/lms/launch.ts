@@ -1,6 +1,6 @@
 // cmi5 launch parameters (cmi5 spec §8.1): endpoint, fetch, actor, registration, activityId,
 // validated with zod so that a bad or hostile launch URL is refused with the parameter named
-// (issue 7). After launch the parameters are stripped from the address bar (history.replaceState)
+//. After launch the parameters are stripped from the address bar (history.replaceState)
 // so the one-time fetch URL and the learner's identity do not linger in history or screenshots.
 
 import { z } from 'zod';

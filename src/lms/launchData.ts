@@ -1,4 +1,4 @@
-// What a cmi5 LMS tells the AU before it starts (issue 14): the `LMS.LaunchData` State
+// What a cmi5 LMS tells the AU before it starts: the `LMS.LaunchData` State
 // document (cmi5 §10: contextTemplate, launchMode, launchParameters, masteryScore, moveOn,
 // returnURL, entitlementKey) and the learner's `cmi5LearnerPreferences` Agent Profile document
 // (cmi5 §11: languagePreference, audioPreference), validated with zod. Anything that does not

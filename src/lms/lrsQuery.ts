@@ -1,4 +1,4 @@
-// Reading statements back from an LRS for the teacher's results page (issue 14): GET
+// Reading statements back from an LRS for the teacher's results page: GET
 // /statements with basic auth, following `more` links, up to a bound. What went wrong is a
 // kind the page can explain — the LRS unreachable, the credentials refused, another HTTP answer,
 // an answer that is not xAPI — and never carries the credentials (they stay in the caller's

@@ -1,4 +1,4 @@
-// The teacher's results (issue 14): xAPI statements as the lab sends them (src/lms/statements.ts)
+// The teacher's results: xAPI statements as the lab sends them (src/lms/statements.ts)
 // summarised per lesson and learner — status, score, each question's last answer, the learner's
 // hidden unknowns (to set against their numeric answers), the time spent — and the table as CSV
 // with a UTF-8 BOM (so spreadsheet programs read Japanese right). Pure: no fetch, no DOM. A

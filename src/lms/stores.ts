@@ -1,5 +1,5 @@
 // Where the outbox keeps its statements between sessions: IndexedDB in the browser (survives a
-// reload or a crash), memory headless. Statements hold no credentials (issue 7). Saved data that
+// reload or a crash), memory headless. Statements hold no credentials. Saved data that
 // is not a list of statements is set aside under another key with a message, never crashing.
 
 import { IndexedDbKV } from '../storage/kv';

@@ -1,4 +1,4 @@
-// The bench's parallel DOM (issue 15, WCAG 2.1.1 / 2.4.3): a visually hidden list with one
+// The bench's parallel DOM (WCAG 2.1.1 / 2.4.3): a visually hidden list with one
 // focusable button per object on the bench, in bench order (left to right), each named by
 // its label and state ("Beaker 250 mL, 150 mL, blue, pH 4.4"). The focused button shows
 // itself as a caption and the app draws a ring on the object in the 3-D view; its keys go to

@@ -1,4 +1,4 @@
-// The visible focus ring on the 3-D object (issue 15, WCAG 2.4.7): a two-tone ring laid over
+// The visible focus ring on the 3-D object (WCAG 2.4.7): a two-tone ring laid over
 // the canvas around the object whose bench button has focus (or that the keyboard holds).
 // `place` takes the object's bottom and top in client pixels each frame; `hide` removes it.
 

@@ -1,4 +1,4 @@
-// The language switcher (issue 6): a labelled <select> of 日本語 / English that switches the
+// The language switcher: a labelled <select> of 日本語 / English that switches the
 // I18n at runtime; `onChange` lets the app also switch the LessonPlayer and save the choice.
 
 import { type I18n, LANGUAGES, type Language } from '../i18n/index';

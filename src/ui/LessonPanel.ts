@@ -1,7 +1,7 @@
-// The lesson side panel (issue 6): title, introduction, the current step and its hints,
+// The lesson side panel: title, introduction, the current step and its hints,
 // progress, the questions with their feedback, the score and pass/fail, and the keyboard's
 // keys. It follows the LessonPlayer and the I18n by subscription and updates in place
-// (issue 15): the elements are made once and only their text and states change, so keyboard
+//: the elements are made once and only their text and states change, so keyboard
 // focus, a half-typed answer and a screen reader's position survive a step change. The step
 // box and each answer's feedback are polite live regions. The app mounts it beside the canvas
 // with `mountLessonPanel(parent, { player, i18n })`.

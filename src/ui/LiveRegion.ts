@@ -1,4 +1,4 @@
-// The polite live region (issue 15): what happened on the bench, said to a screen reader.
+// The polite live region: what happened on the bench, said to a screen reader.
 // Messages are rate-limited: at most one update every `minGapMs`, pending messages joined,
 // and a message with a key replaces an unsaid one with the same key (a pour's "tilted 40°"
 // says the latest angle once, not fifty times). The region keeps the last text until the next.

@@ -1,8 +1,8 @@
-// The notebook panel (issue 6): the latest entries of the lab notebook, CSV and JSON export,
+// The notebook panel: the latest entries of the lab notebook, CSV and JSON export,
 // and the live titration curve of one container. Follows the Notebook by subscription; the
 // curve redraws at most once per animation frame. The curve is an image with a text
 // alternative (role="img": its range and the equivalence point, marked on the plot too) and a
-// data table view beside it (issue 15).
+// data table view beside it.
 
 import type { I18n } from '../i18n/index';
 import type { Notebook, NotebookEntry } from '../lesson/Notebook';
@@ -20,7 +20,7 @@ export interface NotebookPanelOptions {
   fileName?: string;
   /** display names of containers and droppers (default: their ids) */
   nameOf?: (id: string) => string;
-  /** the learner's seed (their unknowns), shown so a teacher can check a result (issue 14) */
+  /** the learner's seed (their unknowns), shown so a teacher can check a result */
   learnerId?: string;
 }
 

@@ -1,4 +1,4 @@
-// The preferences dialog (issue 15): one modal <dialog> (focus kept inside, Escape closes)
+// The preferences dialog: one modal <dialog> (focus kept inside, Escape closes)
 // with the language, sound on/off and its volume, reduced motion, high-contrast outlines,
 // the single-key shortcuts, the HUD readouts (disabled while a lesson locks them), seated VR
 // and the bench height, and the quality level. Every control writes straight into the

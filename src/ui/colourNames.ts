@@ -1,4 +1,4 @@
-// Colour names for descriptions (issue 15): an sRGB hex from the lab's report turned into a
+// Colour names for descriptions: an sRGB hex from the lab's report turned into a
 // hue and a lightness word ("pale blue", "deep red", "colourless"), as locale keys, so
 // colour-blind learners and screen-reader users hear the colour the glass shows.
 

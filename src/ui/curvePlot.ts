@@ -1,6 +1,6 @@
-// The titration curve plot (issue 6): pH 0–14 against the volume added, drawn on a canvas 2D
+// The titration curve plot: pH 0–14 against the volume added, drawn on a canvas 2D
 // context. `plotGeometry` is the pure part (axes and the polyline in pixels), tested headless.
-// `equivalencePoint` finds the steepest part of the curve (issue 15), which the plot marks
+// `equivalencePoint` finds the steepest part of the curve, which the plot marks
 // and the notebook's text alternative and data table name.
 
 import type { CurvePoint } from '../lesson/Notebook';

@@ -1,4 +1,4 @@
-// Descriptions of the bench from the lab's typed report (issue 15): an object's label and
+// Descriptions of the bench from the lab's typed report: an object's label and
 // state ("Beaker 250 mL, 150 mL, blue, pH 4.4"), the scene summary, and the ReportWatcher,
 // which turns changes between reports into short responses for the live region — "poured
 // 42 mL into Beaker 100 mL", "the solution turned pink", "a yellow precipitate forms",
@@ -68,12 +68,12 @@ export function containerContents(c: LabContainerReport, t: Translate): string {
     // graduated glassware is read off its scale (a burette counts down from 0 at the top)
     parts.push(c.reading_mL !== null ? t('a11y.reads', { reading: c.reading_mL.toFixed(2) }) : t('a11y.volume', { volume: fmtVolume(c.volume_mL) }), colourWords(c.color, t));
     if (c.pH !== null && Number.isFinite(c.pH)) parts.push(t('a11y.pH', { pH: c.pH.toFixed(1) }));
-    // the temperature only where it differs from the room's by a degree or more (issue 16)
+    // the temperature only where it differs from the room's by a degree or more
     const T = c.temperature_C;
     if (T !== null && T !== undefined && Math.abs(T - 25) >= 1) parts.push(t(T > 25 ? 'a11y.warm' : 'a11y.cold', { T: T.toFixed(1) }));
     const sc = totalSolids(c) >= SOLID_MG ? solidColour(c, t) : null;
     if (sc) parts.push(t('a11y.withPrecipitate', { colour: sc }));
-    // gas bubbling out, and a smell over the glass (issue 16, docs/kinetics.md)
+    // gas bubbling out, and a smell over the glass (docs/kinetics.md)
     if ((c.bubbles_mL_s ?? 0) > FIZZ_ML_S) parts.push(t('a11y.fizzing'));
     if (c.smell?.includes('ammonia')) parts.push(t('a11y.smellAmmonia'));
   }
@@ -85,7 +85,7 @@ export function containerContents(c: LabContainerReport, t: Translate): string {
 const COPPERED_MG = 0.5;
 
 /**
- * A solid body's state (issue 17): where it is — in which glass, floating or on the bottom — how
+ * A solid body's state: where it is — in which glass, floating or on the bottom — how
  * much of an ice cube has melted, and the copper plated on a metal. `nameOf` names a glass.
  */
 export function solidState(b: SolidReport, t: Translate, nameOf: (id: string) => string): string {

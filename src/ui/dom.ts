@@ -1,6 +1,6 @@
 // Small DOM helpers for the panels: elements are made with createElement and filled with
 // textContent only, never innerHTML, so no lesson text, answer or launch value is ever parsed
-// as HTML (issue 7; the CSP has no unsafe-inline).
+// as HTML (the CSP has no unsafe-inline).
 
 export function el<K extends keyof HTMLElementTagNameMap>(tag: K, cls = '', text?: string): HTMLElementTagNameMap[K] {
   const e = document.createElement(tag);

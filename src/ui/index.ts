@@ -1,4 +1,4 @@
-// Framework-free DOM panels the app mounts (issue 6). Each `mountX(parent, opts)` returns
+// Framework-free DOM panels the app mounts. Each `mountX(parent, opts)` returns
 // `{ root, update(), destroy() }` and follows its model by subscription.
 export type { Mounted } from './dom';
 export { drawCurve, equivalencePoint, type PlotGeometry, plotGeometry } from './curvePlot';

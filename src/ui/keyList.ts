@@ -1,4 +1,4 @@
-// The keyboard's keys in words (issue 15): one list, shown in Help and in the lesson panel,
+// The keyboard's keys in words: one list, shown in Help and in the lesson panel,
 // so every key is listed where a learner looks (locale keys keys.<id>.key / .action).
 
 import { el } from './dom';

@@ -1,4 +1,4 @@
-// A small panel in the VR scene drawn into a CanvasTexture (issue 15: the preferences in VR):
+// A small panel in the VR scene drawn into a CanvasTexture (the preferences in VR):
 // a title and rows, each a label, its value and a few buttons, that a controller ray points at.
 // hit() maps a ray to an enabled button's id through the plane's uv, as the lesson board does
 // (src/view/LessonBoard.ts). The app decides what the buttons do; this only draws and hit-tests.

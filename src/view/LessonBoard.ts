@@ -1,4 +1,4 @@
-// The lesson player in VR (issue 6): a board standing behind the bench, drawn into a
+// The lesson player in VR: a board standing behind the bench, drawn into a
 // CanvasTexture — the lesson title, the current step, the hints shown, progress, a choice
 // question's answers as rows and a row of buttons — that a controller ray can point at. hit() maps a ray to a button id through the
 // plane's uv. The app decides what the buttons do; this file only draws and hit-tests.

@@ -1,4 +1,4 @@
-// High-contrast outlines on the glassware (issue 15): each container gets a two-tone band
+// High-contrast outlines on the glassware: each container gets a two-tone band
 // drawn just outside its outer profile — a light inner line and a dark outer one, so it stands
 // out on a light bench and a dark wall alike — turned each frame about the glass's own axis to
 // face the eye (the silhouette of a lathe), with a ring round the rim. The held or focused glass

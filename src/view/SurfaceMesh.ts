@@ -180,7 +180,7 @@ export class SurfaceMesh {
     const { heights, mask } = surface;
     const d = this.data;
     const n = this.nx * this.nz;
-    const k = viewComfort.waveScale; // reduced motion: calmer drawn waves (issue 15), the model unchanged
+    const k = viewComfort.waveScale; // reduced motion: calmer drawn waves, the model unchanged
     for (let i = 0; i < n; i++) {
       const h = heights[i];
       d[2 * i] = Number.isFinite(h) ? h * k : 0;

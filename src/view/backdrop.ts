@@ -1,5 +1,5 @@
-// What is behind the liquid, for refraction (issue 12, "the surface refracts what is behind
-// it"): once a frame, at the high quality level on a desktop screen, the scene is drawn without
+// What is behind the liquid, for refraction (the surface refracts what is behind
+// it): once a frame, at the high quality level on a desktop screen, the scene is drawn without
 // the containers' liquid and glass into a half-resolution target. The liquid's shaders then
 // trace the eye's ray through the liquid (Snell's law at the wall or the free surface, out
 // through the far wall or the floor), project where it leaves to the screen and read this

@@ -1,4 +1,4 @@
-// Drawing the gas bubbles (issue 16, docs/kinetics.md §Bubbles): every glass whose liquid
+// Drawing the gas bubbles (docs/kinetics.md §Bubbles): every glass whose liquid
 // releases a gas (ContainerKinetics.bubbleRate_mol_s, a model quantity) shows bubbles rising
 // from its bottom — or from a delivery tube's end near the bottom of the glass it dips into —
 // at BUBBLE_RISE_M_S to the surface, where they burst; one InstancedMesh of small spheres for

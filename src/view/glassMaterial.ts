@@ -1,5 +1,5 @@
-// The glass of a container (issue 12, "glass with transmission, refraction, thickness and a rim
-// highlight"), readable against any background: a faint green-grey body (what its thickness
+// The glass of a container (with transmission, refraction, thickness and a rim
+// highlight), readable against any background: a faint green-grey body (what its thickness
 // absorbs), the room's Fresnel reflection towards the silhouette and a bright ring on the rim
 // seen end-on. At the silhouette the eye looks along the wall:
 // - at the high quality level on a screen (the Backdrop is on), that band is traced: the eye's

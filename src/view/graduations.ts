@@ -1,4 +1,4 @@
-// The printed scale on volumetric glassware (issue 13): every mark of the glass's scale
+// The printed scale on volumetric glassware: every mark of the glass's scale
 // (src/liquid/volumetric/scale.ts — each sits where the meniscus bottom is when the glass holds
 // that reading) as white enamel lines on the outside of the glass, the long ones numbered, and
 // a volumetric glass's ring mark all the way round. In the container's frame (m; the cavity

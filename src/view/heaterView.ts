@@ -1,4 +1,4 @@
-// The hot plates' heaters drawn (issue 16; the model is src/lab/hotplate.ts): on each plate's top
+// The hot plates' heaters drawn (the model is src/lab/hotplate.ts): on each plate's top
 // a heating disc that glows from dull to bright red as the top heats (its opacity and colour
 // follow the top's temperature, so a plate switched off stays visibly hot while it cools; not
 // drawn while the top is at room temperature), and a small display beside the knob with a power

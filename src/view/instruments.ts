@@ -1,4 +1,4 @@
-// The burette's stopcock and tip drawn (issue 13): below the cavity, a glass stem to the PTFE
+// The burette's stopcock and tip drawn: below the cavity, a glass stem to the PTFE
 // plug's barrel, a handle that turns with the opening (0 across the flow: closed; a quarter
 // turn: fully open), and the tip tapering to its end BURETTE_TIP_BELOW under the cavity, where
 // the model releases the drops. The handle is the desktop's control (src/input/StopcockControl.ts

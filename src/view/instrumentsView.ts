@@ -1,4 +1,4 @@
-// Drawing the bench's instruments (issue 13; the model objects are src/lab/instruments): the pH
+// Drawing the bench's instruments (the model objects are src/lab/instruments): the pH
 // meter's box with its display (pH to 0.01, the calibration points) and its probe — in the glass
 // at the model's tip position, or lying in its holder in front of the box —, the probe thermometer's display,
 // the pad of pH strips with the last strip dipped in its colour, and the printed universal

@@ -1,4 +1,4 @@
-// A stoppered volumetric flask drawn inverting (issue 13, docs/model.md "Volumetric glassware"):
+// A stoppered volumetric flask drawn inverting (docs/model.md "Volumetric glassware"):
 // the model's invert (LabModel.invert, the `invert` action: one inversion mixes at once, 2 s of
 // script time each) has no pose of its own, so the view turns the drawn flask over and back
 // about its mid-height each time the model counts one more inversion: the angle goes

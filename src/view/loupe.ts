@@ -1,4 +1,4 @@
-// The desktop loupe (issue 13): hovering a graduated glass shows a magnified view of the scale
+// The desktop loupe: hovering a graduated glass shows a magnified view of the scale
 // and the meniscus under the pointer, in a square beside it, rendered from the main camera's own
 // position (so the parallax of the learner's eye height is kept) with a field LOUPE_FIELD wide at
 // the glass: 16 mm across 240 px, so a burette's 0.1 mL marks (0.96 mm) are 14 px apart and

@@ -1,4 +1,4 @@
-// The meniscus drawn (issue 13): in a narrow glass the liquid's surface is the concave
+// The meniscus drawn: in a narrow glass the liquid's surface is the concave
 // Young–Laplace profile of src/liquid/volumetric/meniscus.ts, climbing the wall above the flat
 // level that holds the liquid's volume and dipping below it in the middle by its mean height. A
 // lathe of that profile, darker than the liquid (the dark band a learner reads the bottom of),

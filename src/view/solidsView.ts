@@ -1,4 +1,4 @@
-// The solid bodies and the hot plate, drawn (issue 17, docs/model.md "Beyond the paper: solids in
+// The solid bodies and the hot plate, drawn (docs/model.md "Beyond the paper: solids in
 // the liquid"): an ice cube translucent and pale blue, a marble chip white and faceted, a zinc
 // granule grey and metallic, an iron nail a dark grey rod with a head, a stir bar a white capsule; each a group named by its id whose
 // origin is the body's centre, pickable through a slightly larger invisible proxy (small bodies

@@ -1,4 +1,4 @@
-// The view's share of the learner's comfort preferences (issue 15): how much of the model's
+// The view's share of the learner's comfort preferences: how much of the model's
 // wave displacement the surface meshes draw (reduced motion draws calmer waves; the model's
 // heightfield is unchanged). The app sets it from the preferences store; SurfaceMesh reads it
 // on each upload. View-only: nothing here reaches the model.

@@ -1,4 +1,4 @@
-// What volumetric glassware adds to a container on screen (issue 13): its printed scale
+// What volumetric glassware adds to a container on screen: its printed scale
 // (graduations.ts), the meniscus (meniscusMesh.ts) in a narrow glass, and a burette's stopcock
 // (instruments.ts), all in the ContainerMesh's group so they follow the glass. LabView keeps one
 // per container that has any of them and syncs it after the container. View only.

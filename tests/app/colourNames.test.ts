@@ -1,4 +1,4 @@
-// Colour names from the report's sRGB hex (issue 15): hue and lightness words in both
+// Colour names from the report's sRGB hex: hue and lightness words in both
 // languages, for the colours the bench really shows.
 
 import { describe, expect, it } from 'vitest';

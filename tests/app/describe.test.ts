@@ -1,5 +1,5 @@
 // @vitest-environment happy-dom
-// Descriptions from the lab's report (issue 15): a glass's label and state, the responses the
+// Descriptions from the lab's report: a glass's label and state, the responses the
 // ReportWatcher makes from changes (one per pour, when it ends; a colour once it has held; a
 // precipitate; pH steps), and the live region's rate limit (a newer message with the same key
 // replaces an unsaid one; at most one update per gap).

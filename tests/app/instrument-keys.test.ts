@@ -1,4 +1,4 @@
-// The instruments by keyboard (issue 15 with issue 13's pH meter, strips and thermometer;
+// The instruments by keyboard (the pH meter, strips and thermometer;
 // src/input/InstrumentKeys.ts) on the real lab model: P puts the probe into the focused glass,
 // K calibrates it against that standard buffer (after the ~2 s response has settled), a second
 // buffer gives the second point, M says the display the model's report shows, U dips a strip and

@@ -1,4 +1,4 @@
-// Keyboard operation of the bench, headless (issue 15): the keys a bench button passes to
+// Keyboard operation of the bench, headless: the keys a bench button passes to
 // KeyboardInput drive the real lab model through its inputs only (Grabbables.setPose, drop).
 // A pour of the 250 mL beaker into the 100 mL beaker with the arrows and E; stirring with S
 // makes a vortex; D from a held dropper adds drops; Enter sets things down where they belong.

@@ -1,4 +1,4 @@
-// The volumetric pipette with the keyboard alone (issue 15, the glassware issue's tools): on
+// The volumetric pipette with the keyboard alone: on
 // the real lab model, the pipette picked up with Enter and moved over the stock beaker with the
 // arrows stands with its tip in the liquid; F fills it to the mark, moved over the flask V lets
 // it deliver, and the flask gets the nominal 10 mL within class A. Only the model's inputs are

@@ -1,4 +1,4 @@
-// Solids and the funnel with the keyboard alone (issues 15, 17, 13), on the real lab model: an
+// Solids and the funnel with the keyboard alone, on the real lab model: an
 // iron nail picked up with Enter, carried over a beaker of copper sulfate with the arrows and let
 // go with Enter falls into it (held over the glass's middle, not beside it like a glass being
 // poured) and is coppered; a funnel picked out of a burette's top is set down on the bench with

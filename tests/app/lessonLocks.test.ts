@@ -1,4 +1,4 @@
-// A lesson's locks on the preferences (issue 15): the HUD readouts follow the lesson file's
+// A lesson's locks on the preferences: the HUD readouts follow the lesson file's
 // show_volume — given, locked to it; left out, locked off when a question asks for a reading,
 // else the learner's own choice — and free exploration gives the learner's choice back.
 import { readFileSync } from 'node:fs';

@@ -1,6 +1,6 @@
 // @vitest-environment happy-dom
 // The notebook's titration plot is an image with a text alternative, a data table and the
-// equivalence point marked (issue 15); the preferences dialog writes the store, shows a
+// equivalence point marked; the preferences dialog writes the store, shows a
 // lesson's lock, and every control has a label.
 
 import { describe, expect, it } from 'vitest';

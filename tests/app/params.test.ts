@@ -1,4 +1,4 @@
-// URL parameters are validated (issue 7 "Bad input"): malformed values fall back to defaults
+// URL parameters are validated: malformed values fall back to defaults
 // and are named in `warnings`; nothing is taken verbatim.
 import { describe, expect, it } from 'vitest';
 import { parseParams, STRESS_MAX } from '../../src/app/params';

@@ -1,4 +1,4 @@
-// The preferences store (issue 15): defaults from the media queries, validated saves that
+// The preferences store: defaults from the media queries, validated saves that
 // survive a reload, a bad saved field keeping only its default, locks, subscriptions.
 
 import { describe, expect, it } from 'vitest';

@@ -1,4 +1,4 @@
-// The automatic quality level (src/view/quality.ts, issue 12): it steps down while frames run
+// The automatic quality level (src/view/quality.ts): it steps down while frames run
 // over the budget, stops at low, and keeps its level when frames fit.
 import { describe, expect, it } from 'vitest';
 import { AutoQuality, SETTINGS } from '../../src/view/quality';

@@ -1,4 +1,4 @@
-// Security (issue 7): no HTML parsing of strings anywhere in src (so nothing from the URL, a
+// Security: no HTML parsing of strings anywhere in src (so nothing from the URL, a
 // lesson or an answer can become markup), no eval, and the server's Content-Security-Policy has
 // no unsafe-eval and no inline scripts. The browser tests run the app under that header
 // (scripts/test-browser.mjs serves dist/ through scripts/serve.mjs).

@@ -1,4 +1,4 @@
-// scripts/serve.mjs --https (issue 12): a headset on the LAN needs a secure context. The
+// scripts/serve.mjs --https: a headset on the LAN needs a secure context. The
 // certificate comes from the `selfsigned` library with the LAN addresses as subject alternative
 // names, is reused while it covers them, and the TLS server sends the same security headers.
 import { mkdtempSync, writeFileSync } from 'node:fs';

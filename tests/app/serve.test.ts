@@ -1,4 +1,4 @@
-// scripts/serve.mjs under faults (issue 18): a file deleted while it is being served (a rebuild)
+// scripts/serve.mjs under faults: a file deleted while it is being served (a rebuild)
 // is a 404 and a read error mid-stream ends only that response; the server keeps serving.
 // 405 answers say what is allowed; every answer carries COOP and the Permissions-Policy.
 import { mkdtempSync, unlinkSync, writeFileSync } from 'node:fs';

@@ -1,5 +1,5 @@
 // @vitest-environment happy-dom
-// The lab's sound (issue 15) against a stand-in AudioContext: nothing is made before a user
+// The lab's sound against a stand-in AudioContext: nothing is made before a user
 // gesture, under automation (navigator.webdriver) or while sound is off; a pour is louder with more flow and higher as the receiving
 // glass fills; a drop and a glass set down on the bench make short tones.
 

@@ -1,4 +1,4 @@
-// The Enter VR button says why VR is unavailable (issue 12): not a secure context (plain http
+// The Enter VR button says why VR is unavailable: not a secure context (plain http
 // on a LAN), no WebXR in the browser; "no headset" comes later from isSessionSupported. Both
 // locales carry the three reasons.
 import { readFileSync } from 'node:fs';

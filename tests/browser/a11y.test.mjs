@@ -1,4 +1,4 @@
-// Accessibility checks in the browser (issue 15): axe-core (a dev dependency; its source is
+// Accessibility checks in the browser: axe-core (a dev dependency; its source is
 // evaluated in the page, as the strict CSP refuses an injected script tag) finds no serious or
 // critical violation on the free bench, on a lesson with Help open, and with the preferences
 // dialog open; at 200% zoom (half the CSS viewport) every control is still on screen and not

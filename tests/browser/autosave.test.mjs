@@ -1,4 +1,4 @@
-// Autosave (issue 6 "Nothing is lost", issue 7 storage faults): a reload mid-pour restores what
+// Autosave, through storage faults: a reload mid-pour restores what
 // each glass holds; a corrupt save is set aside with a notice; a full quota is reported and the
 // lab keeps running; Reset asks first, in the page.
 import { assert, conserved, openLab, report, waitReport } from './harness.mjs';

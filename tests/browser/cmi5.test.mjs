@@ -1,4 +1,4 @@
-// The app launched by a cmi5 LMS (issue 14): the built app, a real Ralph LRS, and the LMS's
+// The app launched by a cmi5 LMS: the built app, a real Ralph LRS, and the LMS's
 // part (fetch URL, LaunchData, learner preferences, State documents) from tests/lms/lms-stub.mjs,
 // all on one origin under the production CSP. A learner plays a lesson to passed; the page
 // speaks the learner's language, strips the launch parameters, reports to Ralph with the LMS's

@@ -1,4 +1,4 @@
-// Faults (issue 7): a hidden (frozen) tab, WebGL context loss and restore, and the XR session
+// Faults: a hidden (frozen) tab, WebGL context loss and restore, and the XR session
 // ended by the runtime. Each asserts the lab carries on with its state continuous and in place.
 import { join } from 'node:path';
 import { readPng } from './png.mjs';

@@ -1,4 +1,4 @@
-// Liquid outside the glass, in the browser (issue 17, docs/model.md "Beyond the paper: films,
+// Liquid outside the glass, in the browser (docs/model.md "Beyond the paper: films,
 // dribbling and puddles"): pouring slowly shows a rivulet running down the outside of the glass
 // (a pixel check: the film's sleeve against the same frame with it hidden), and a spill leaves a
 // visible puddle on the bench that the paper towel soaks up and is wrung out of in the sink (the

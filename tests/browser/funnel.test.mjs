@@ -1,4 +1,4 @@
-// Filling a burette through a funnel in the browser (issue 13, lesson 13), from the keyboard: the
+// Filling a burette through a funnel in the browser (lesson 13), from the keyboard: the
 // funnel stands in the empty burette's top; the beaker of acid picked up (Enter), taken over the
 // funnel by the arrows (the keyboard lifts it above the funnel's rim, 0.8 m up) and tilted (E);
 // the acid runs through the funnel into the burette, under 3 % spilled (a screenshot of the

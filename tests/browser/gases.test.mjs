@@ -1,4 +1,4 @@
-// Gases in the browser (issue 16, docs/kinetics.md): lesson 10 (carbonate + acid with the
+// Gases in the browser (docs/kinetics.md): lesson 10 (carbonate + acid with the
 // limewater test) replayed from its script — the acid tube fizzes (the report's bubbles and gas
 // accounts), the delivery tube carries the CO2 into the limewater, which turns milky (CaCO3,
 // turbid, a paler colour than at the start); shots of the fizz and of the milky limewater go to

@@ -10,7 +10,7 @@ export async function openLab(context, url, query = '') {
   await page.setViewportSize({ width: 1024, height: 640 });
   // every test starts from the bench layout, not from the previous test's autosave
   let q = query.includes('autosave') ? query : `${query}${query.includes('?') ? '&' : '?'}autosave=off`;
-  // the learner's seed fixed (issue 14: else each browser profile draws its own unknowns), so runs repeat
+  // the learner's seed fixed (else each browser profile draws its own unknowns), so runs repeat
   if (!/[?&]seed=/.test(q)) q += '&seed=guest';
   await page.goto(url + q);
   await page.waitForFunction(() => window.meniscus !== undefined, null, { timeout: 30_000 });

@@ -1,4 +1,4 @@
-// The hot plate in the app (issue 16): the free bench's plate is switched on from its HUD button by
+// The hot plate in the app: the free bench's plate is switched on from its HUD button by
 // the keyboard (focus, Enter) and stepped up by the mouse (a click); the model's plate follows and
 // its top heats; the 3-D view draws the heater (screenshot: the glowing disc and the display).
 import { join } from 'node:path';

@@ -1,4 +1,4 @@
-// The instruments by keyboard in the browser (issue 15 with issue 13's pH meter and strips,
+// The instruments by keyboard in the browser (the pH meter and strips,
 // src/input/InstrumentKeys.ts): lesson 08 with only Tab and the instrument keys — P puts the
 // probe in the pH 6.86 buffer, K calibrates once the reading has settled, the same in the 4.01
 // buffer, P in the acetic acid and M reads it aloud, U dips a strip in the sodium carbonate. The

@@ -1,4 +1,4 @@
-// The instruments drawn (issue 13): lesson 08 replayed until the calibrated meter has measured
+// The instruments drawn: lesson 08 replayed until the calibrated meter has measured
 // the soda and a strip has been dipped in it; the strip on the bench shows the strip's colour
 // from the model's report (sampled off the screenshot where the strip is), and the screenshot of
 // the meter, its display and the chart is kept in artifacts/.

@@ -1,4 +1,4 @@
-// Keyboard-only use of the lab (issue 15), as a learner without a pointer: only Tab, Enter,
+// Keyboard-only use of the lab, as a learner without a pointer: only Tab, Enter,
 // Space, the arrows and the tool keys (page.keyboard; no mouse or touch event anywhere).
 // - keyboardTitration: the titration lesson end to end — phenolphthalein into the flask from
 //   the dropper (Enter, arrows, D), then the acid from the burette over the flask: its stopcock

@@ -1,5 +1,5 @@
 // Keyboard helpers shared by the browser tests: Tab to a bench object, read the focused button,
-// arrow the held object over a target (issue 15's keyboard-only use).
+// arrow the held object over a target, for keyboard-only use.
 
 export const focusedObject = (page) => page.evaluate(() => document.activeElement?.dataset?.object ?? null);
 export const focusedText = (page) => page.evaluate(() => document.activeElement?.textContent ?? '');

@@ -1,4 +1,4 @@
-// The learner without an LMS (issue 14): each learner draws their own unknowns (a random id
+// The learner without an LMS: each learner draws their own unknowns (a random id
 // per browser kept in IndexedDB and shown in the notebook, or the teacher's ?seed=); the
 // lesson's progress, answers, notebook and bench come back after a reload; "Start again" asks,
 // then resets in the page, and the reset survives a reload. These pages run with the autosave

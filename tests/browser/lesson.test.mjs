@@ -1,4 +1,4 @@
-// Lessons in the browser (issue 6): every shipped lesson loaded with ?lesson=<id> and its own
+// Lessons in the browser: every shipped lesson loaded with ?lesson=<id> and its own
 // script replayed (?replay=N: the script's poses through Grabbables.setPose before each fixed
 // step, its drips through the dropper path) until the LessonPlayer — fed by the LabTracker from
 // the live lab, the same checks as headless — reports it completed. Along the way: the side

@@ -1,4 +1,4 @@
-// The LMS layer is loaded only when an LMS launched the page (issue 14): the plain lab — also a
+// The LMS layer is loaded only when an LMS launched the page: the plain lab — also a
 // lesson without an LMS — never downloads its code; a page asked for SCORM with no LMS around
 // it, or given a broken cmi5 launch, says so in the page and the lab keeps working.
 import { assert, report } from './harness.mjs';

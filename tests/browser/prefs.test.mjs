@@ -1,4 +1,4 @@
-// The preferences beyond the page (issue 15): a lesson that locks the HUD readouts hides the
+// The preferences beyond the page: a lesson that locks the HUD readouts hides the
 // volume readout and the dialog says the lesson set it (a lesson that does not leaves the
 // learner's choice, and the readout shows); reduced motion draws a shaken glass's waves smaller
 // than the model's (read off the surface mesh's height texture through window.meniscusAccess)

@@ -1,4 +1,4 @@
-// One model, one script driver (issue 10): a lesson's script replayed in the browser
+// One model, one script driver: a lesson's script replayed in the browser
 // (?lesson=…&replay=8, the model driven by the ScriptDriver at 8× lab speed) and the same lesson
 // played headless by the CLI (`meniscus lesson FILE --until T`) give the same report: the liquid
 // bit for bit (volumes, levels, waves, colour mass, vortex, totals, step count) and the lesson

@@ -1,4 +1,4 @@
-// The teacher's results page (issue 14) against a real Ralph LRS: two learners first complete
+// The teacher's results page against a real Ralph LRS: two learners first complete
 // a lesson in the app, launched by cmi5 (tests/lms/lms-stub.mjs); then results.html, with the
 // endpoint and credentials typed in, shows one row per learner (status, score, answers, time),
 // exports a CSV with a UTF-8 BOM, and explains an unreachable LRS, refused credentials and

@@ -1,4 +1,4 @@
-// The SCORM 1.2 package in an LMS (issue 14): the built per-lesson package is unzipped beside a
+// The SCORM 1.2 package in an LMS: the built per-lesson package is unzipped beside a
 // host page whose window.API is scorm-again's Scorm12API (as Moodle provides one), and the SCO
 // opens in an iframe at the manifest's href plus the item's parameters. A learner plays the
 // lesson to passed; the LMS sees the status, the score, the interactions, and on leaving

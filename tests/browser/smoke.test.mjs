@@ -25,7 +25,7 @@ export async function loadsUnderCspAndShowsLiquidColours({ context, url, artifac
   const clear = await probe('beaker-100');
   const yellow = await probe('flask');
   console.log(`     pixels: 250 mL CuSO4 ${blue.map(Math.round)}, 100 mL HCl+php ${clear.map(Math.round)}, flask FeCl3 ${yellow.map(Math.round)}`);
-  // cyan-blue (issue 16): the measured CuSO₄ spectrum absorbs the red only, so green and blue both pass
+  // cyan-blue: the measured CuSO₄ spectrum absorbs the red only, so green and blue both pass
   // (the model's 0.5 M through the beaker is #00d4d4); the old deep blue came from a too-wide band
   assert(blue[2] > blue[0] + 40 && blue[1] > blue[0] + 30 && blue[0] < clear[0] - 30, `the 250 mL beaker shows its cyan-blue copper sulfate (${blue})`);
   assert(yellow[0] > yellow[2] + 50 && yellow[1] > yellow[2] + 40, `the flask shows its yellow iron(III) chloride (${yellow})`);

@@ -1,4 +1,4 @@
-// Solids in the browser (issue 17, docs/model.md "Beyond the paper: solids in the liquid"): an ice
+// Solids in the browser (docs/model.md "Beyond the paper: solids in the liquid"): an ice
 // cube on the free bench picked up with the keyboard and let go over the 250 mL beaker falls in,
 // floats with about 92 % of it under the surface (ρ_ice/ρ_water) and melts at the documented rate
 // dm/dt = h·A·T/L (within 30 %, A its wetted area, T the glass's temperature), the liquid conserved

@@ -1,4 +1,4 @@
-// Pixel checks of how the lab looks (issue 12): the poured stream is one continuous band,
+// Pixel checks of how the lab looks: the poured stream is one continuous band,
 // spills leave a wet patch. Screenshots are decoded with png.mjs; the stream's particles are
 // read from window.meniscus.stream() to know where to look.
 import { join } from 'node:path';
@@ -241,7 +241,7 @@ async function glassEdgesAt(context, url, artifacts, level) {
 /**
  * Each quality level at the same fixed camera (the desktop's starting view), saved as artifacts/quality-<level>.png (docs/img/ holds the committed copies),
  * The draw-call and triangle budgets (≤ 150 / 300 k at high, ≤ 60 / 100 k at low) are reported
- * by `npm run bench:browser`, as the issue asks, not asserted here; this checks that each level
+ * by `npm run bench:browser`, not asserted here; this checks that each level
  * takes effect and that low draws less than high.
  */
 export async function qualityLevelsTakeEffect({ context, url, artifacts }) {

@@ -1,4 +1,4 @@
-// Volumetric glassware in the browser (issue 13): the burette's meniscus under the desktop
+// Volumetric glassware in the browser: the burette's meniscus under the desktop
 // loupe (a screenshot, the loupe's square differs from the frame without it), and a burette
 // titration done with the mouse: the wheel on the stopcock opens it to a stream, then a quick
 // drip, then single drops (Shift+wheel opens a little, a drag down on the handle closes), to the

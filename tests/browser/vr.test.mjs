@@ -1,4 +1,4 @@
-// VR presence in the emulated Quest 3 (IWER, issue 12): controller and hand models from the
+// VR presence in the emulated Quest 3 (IWER): controller and hand models from the
 // vendored profiles, the ray's reticle, haptic pulses, snap turn and recentring, and seated
 // mode with everything on the bench in reach.
 import { assert, openLab } from './harness.mjs';

@@ -1,4 +1,4 @@
-// IWER helpers shared by the VR browser tests (issues 12, 13, 17): enter the emulated session with
+// IWER helpers shared by the VR browser tests: enter the emulated session with
 // the head where a standing learner's is, count frames, and move the right controller's grip.
 
 /** Enters VR with the head at `head` (learner space, m) looking down at the bench; returns the rig's lift (scene = own + lift). */

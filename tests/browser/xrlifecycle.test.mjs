@@ -1,4 +1,4 @@
-// The XR session's lifecycle and hand input in the emulated Quest 3 (IWER; issue 12): the
+// The XR session's lifecycle and hand input in the emulated Quest 3 (IWER): the
 // headset's visibility going 'hidden' and back, the page hidden (visibilitychange), the session
 // ending and a session granted by navigation (`sessiongranted`, as a browser sends it when a VR
 // page leads to another) each keep the lab: every glass's volume (against the report before),

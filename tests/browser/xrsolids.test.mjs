@@ -1,4 +1,4 @@
-// The solids and the towel in the emulated Quest 3 (IWER; issue 17): the right controller's grip
+// The solids and the towel in the emulated Quest 3 (IWER): the right controller's grip
 // takes an ice cube off the bench (squeeze), carries it over the 250 mL beaker of copper sulfate
 // and lets go: it falls in and floats (the report: in that glass, most of it under); then it
 // takes the paper towel and sets it down somewhere else on the bench: the model's towel is where

@@ -1,4 +1,4 @@
-// The pH standard buffers of the stockroom (issue 13) against their certified pH at 25 °C
+// The pH standard buffers of the stockroom against their certified pH at 25 °C
 // (NIST/IUPAC primary standards: Buck et al., Pure Appl. Chem. 74 (2002) 2169, Table 4):
 // KHP 0.05 mol/kg 4.005, KH2PO4 + Na2HPO4 0.025 each 6.865, NaHCO3 + Na2CO3 0.025 each 10.012.
 // The solver uses Davies activities: phthalate and phosphate land within 0.02; the carbonate

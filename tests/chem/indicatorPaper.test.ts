@@ -1,4 +1,4 @@
-// Universal indicator paper (issue 13) against the universal indicator's published colour
+// Universal indicator paper against the universal indicator's published colour
 // sequence (red at pH 1–3, orange 4–5, yellow 6, green 7, blue 8–10, violet 11+: e.g. the
 // Yamada recipe's chart) and against the same dyes dissolved in solution (speciate + colour,
 // an independent path through the solver's activities).

@@ -57,7 +57,7 @@ describe('bromothymol blue (3 drops)', () => {
       expect(hue, `pH ${p.pH.toFixed(2)} ${p.hex}`).toBeLessThan(70);
     }
   });
-  // Green near neutral, as a teacher expects (issue 16): the handbook pKa 7.1 is an
+  // Green near neutral, as a teacher expects: the handbook pKa 7.1 is an
   // apparent value at I ≈ 0.1 M (7.42 at I → 0, docs/chemistry.md §3), so in these dilute
   // buffers the apparent pKa is ~7.3 and, the blue form absorbing about twice as strongly,
   // equal absorbance (the green) comes near pH 7.

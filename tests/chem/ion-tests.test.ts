@@ -1,5 +1,4 @@
-// The classic ion tests of issue 16 ("More of the stockroom"), judged as a learner sees them and
-// as the issue words them: which precipitate forms, its colour, whether excess reagent takes it
+// The classic ion tests, judged as a learner sees them: which precipitate forms, its colour, whether excess reagent takes it
 // back. Amounts and pH of the same mixtures are checked against PHREEQC in phreeqc.test.ts;
 // here the point is the observation (docs/chemistry.md, "Solids").
 import { describe, expect, it } from 'vitest';

@@ -1,4 +1,4 @@
-// Heat and temperature in the tableau (issue 16; docs/chemistry.md §6): the reaction enthalpies
+// Heat and temperature in the tableau (docs/chemistry.md §6): the reaction enthalpies
 // from the ΔHf table against the textbook heat of neutralisation and minteq.v4's own delta_h
 // lines, van 't Hoff against a closed form and PHREEQC at other temperatures (fixture made by
 // scripts/golden/phreeqc_temperature.py), and the chemical enthalpy of a speciation.

@@ -1,4 +1,4 @@
-// Issue 16, "Truer colours": the model's colours against measured spectra (colour-science
+// Truer colours: the model's colours against measured spectra (colour-science
 // CIELAB, tests/fixtures/chem/colour-reference.json from scripts/golden/colour_reference.py)
 // and against textbook descriptions in words, judged by HSV hue ranges (tests/chem/hue.ts).
 import { describe, expect, it } from 'vitest';

@@ -1,6 +1,6 @@
 // Property (fast-check): over random scripts of pours in and out, swirls, diffusion, level
 // changes and plane coupling, nothing becomes NaN and the colour sums move only by what the
-// explicit inject / extract calls put in or took out (MODEL.md §3, issue 3).
+// explicit inject / extract calls put in or took out (MODEL.md §3).
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { InteriorPlane } from '../../src/liquid/colour/interior-plane';

@@ -1,4 +1,4 @@
-// fast-check arbitraries for experiment files (issue 18's property test): any shape of glass the
+// fast-check arbitraries for experiment files (for the property tests): any shape of glass the
 // schema allows (down to the 2 mm capillary), any contents, start tilts, droppers, rods and
 // every kind of action, with short runs. Values are in the file's units (mm, mL, s, degrees);
 // many draws are invalid on purpose (over capacity, clashing actions) and the loader refuses

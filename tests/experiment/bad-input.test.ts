@@ -1,5 +1,5 @@
-// The bad-input corpus (issue 7, issue 18): every malformed file is rejected with an error that
-// names the file and the field (and, for issue 18's classes, says why), on clean lines: no
+// The bad-input corpus: every malformed file is rejected with an error that
+// names the file and the field (and, for the hostile classes, says why), on clean lines: no
 // control character, bidi override or ANSI escape from a file reaches the output. None takes
 // more than a second. The big ones are made here.
 

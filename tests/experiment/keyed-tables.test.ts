@@ -1,4 +1,4 @@
-// Ids that are names every JavaScript object has (issue 18, "silent data loss"): the schema
+// Ids that are names every JavaScript object has ("silent data loss"): the schema
 // refuses each of them in every place an id is taken, with a clear message, and every table in
 // src keyed by an id is a Map or a null-prototype object, so even an id that got past the
 // schema could not vanish from a report or read Object.prototype.

@@ -1,4 +1,4 @@
-// Issue 18, resources: the memory an experiment file costs is bounded per byte of input. The
+// Resources: the memory an experiment file costs is bounded per byte of input. The
 // probe parses (and compiles) the worst inputs of each kind at the 2 MiB size limit in a child
 // Node whose heap is capped at 96 MiB: baseline (~9 MiB) + the text + 40 bytes per input byte.
 // It must finish; then the heap in use after a parse (garbage included) is under 32 B/byte and

@@ -1,4 +1,4 @@
-// Issue 18, "valid files that never finish": any file the loader accepts runs to its until_s
+// Valid files that never finish: any file the loader accepts runs to its until_s
 // within a wall time proportional to it — 0.5 s of start-up plus 0.5 s per container per
 // simulated second here, twice the worst measured on the 2-core dev machine (0.21 s per
 // container-second: capillaries at the 2 mm minimum taking drops; docs/hardening.md) — and

@@ -1,4 +1,4 @@
-// Both languages are complete (issue 6): the same keys, no empty strings, the same
+// Both languages are complete: the same keys, no empty strings, the same
 // {{placeholders}}; every key the code uses through t('…') exists; the strings the app shows
 // today all have a key (so the app can switch to t()); and the language switches at runtime.
 import { readdirSync, readFileSync, statSync } from 'node:fs';

@@ -1,4 +1,4 @@
-// Inverting a stoppered volumetric flask (issue 13): each inversion moves every lattice cell half
+// Inverting a stoppered volumetric flask: each inversion moves every lattice cell half
 // way to the whole's mix, so n inversions leave 2⁻ⁿ of the unevenness (closed form), the lattices'
 // sums equal the container's tracers before and after (conservation), and a probe at the bottom
 // then reads the bulk's pH. A glass without a stopper is refused.

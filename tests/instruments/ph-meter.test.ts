@@ -1,4 +1,4 @@
-// The pH meter, strips, thermometer and balance as model objects (issue 13): readings against
+// The pH meter, strips, thermometer and balance as model objects: readings against
 // the local chemistry, the electrode's first-order lag against its closed form, the seeded
 // offset removed by a two-point calibration, a drop in an unstirred glass read near and far,
 // the strip's colour against the chart, the balance against water's density. Headless runs of

@@ -1,6 +1,6 @@
 // The instruments' inputs are logged and replay bit for bit (action-log ops 9–11), and a
 // snapshot keeps a probe's glass and tip, the electrode, its calibration and the last strip, so
-// a restored lab goes on as the original (issue 13) — to round-off: the local pH solve is
+// a restored lab goes on as the original — to round-off: the local pH solve is
 // warm-started from the previous one, which a snapshot does not keep (a restore's replay, op 6,
 // is still bit for bit, since it restores the same way).
 import { describe, expect, it } from 'vitest';

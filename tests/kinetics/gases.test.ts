@@ -1,4 +1,4 @@
-// Gases leaving the liquid (issue 16, docs/kinetics.md): H2CO3 supersaturated 13× above its
+// Gases leaving the liquid (docs/kinetics.md): H2CO3 supersaturated 13× above its
 // one-atmosphere solubility falls to it with the documented time constant — compared with the
 // closed-form exponential of the documented law (TAU_BUBBLE_S, the surface two-film exchange,
 // Sander's Henry constant) —; the elements of liquid + gas account stay constant; a run's

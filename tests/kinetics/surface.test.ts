@@ -1,4 +1,4 @@
-// Surface reactions (issues 16/17, src/chem/kinetics/surface.ts): a marble chip fizzes CO₂ in
+// Surface reactions (src/chem/kinetics/surface.ts): a marble chip fizzes CO₂ in
 // acid at the Plummer–Wigley–Parkhurst rate, zinc and an iron nail give H₂ in acid and plate
 // copper out of Cu²⁺; the solid's material, the liquid's components and the gas account add up; the heat is
 // Hess's law from CODATA's ΔH°f; a chip in water does nothing; a save keeps the shrunken solid.

@@ -1,4 +1,4 @@
-// The view re-reads a glass's colour cells only when they can have changed (issue 12, the browser
+// The view re-reads a glass's colour cells only when they can have changed (the browser
 // budget): the lattices' revision (src/liquid/mixing.ts) and the chemistry colourer's revision
 // (src/lab/container-chemistry.ts) stay put while a glass sits still and even, and move when
 // liquid arrives, diffuses, or its chemistry changes the colour. The display passes are checked

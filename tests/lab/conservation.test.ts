@@ -1,4 +1,4 @@
-// Conservation (issue 5): every element and the charge, after random pours and drips, equal
+// Conservation: every element and the charge, after random pours and drips, equal
 // what the experiment started with plus what its droppers gave (fast-check, small); and a
 // chemistry run is deterministic (the same report twice).
 import fc from 'fast-check';

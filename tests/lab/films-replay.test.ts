@@ -1,4 +1,4 @@
-// Films, puddles and the towel replay bit for bit (issue 17; docs/model.md "Beyond the paper:
+// Films, puddles and the towel replay bit for bit (docs/model.md "Beyond the paper:
 // films, dribbling and puddles"): a recorded session on the free bench — the 250 mL beaker tipped
 // slowly out over the bench (dribbling down its outside), then steeply (a puddle), the towel
 // pressed on the puddle and dropped into the sink — replays headless to the same bits: the

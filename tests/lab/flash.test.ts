@@ -1,4 +1,4 @@
-// Local colour (issue 5): a drop of NaOH into an acidic phenolphthalein solution flashes pink
+// Local colour: a drop of NaOH into an acidic phenolphthalein solution flashes pink
 // where it lands, the pink fades as it mixes, and past the endpoint the bulk stays pink.
 // Asserted on the cell colours the view draws (mixing.surfaceColours / planeColours).
 import { describe, expect, it } from 'vitest';

@@ -1,7 +1,7 @@
-// Heat in the running lab (issue 16; src/lab/heat.ts, docs/chemistry-in-the-liquid.md "Heat"):
+// Heat in the running lab (src/lab/heat.ts, docs/chemistry-in-the-liquid.md "Heat"):
 // through the real LabModel (a script pours one beaker into another), 25 mL of 1 M HCl and
-// 25 mL of 1 M NaOH warm by the closed form ΔT = n·ΔH_neut/(m·c_p) (≈ 6.7 °C; the issue's
-// "about 6.8 within 0.5"); mixing warm and cold water gives the volume-weighted mean; the heat
+// 25 mL of 1 M NaOH warm by the closed form ΔT = n·ΔH_neut/(m·c_p) (≈ 6.7 °C, within
+// 0.5 of 6.8); mixing warm and cold water gives the volume-weighted mean; the heat
 // channel is conserved (the world's tracer drift, exchange counted as sourced); Newton cooling
 // follows its exponential with the documented time constant.
 import { describe, expect, it } from 'vitest';

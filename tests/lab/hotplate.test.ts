@@ -1,4 +1,4 @@
-// The hot plate and golden rain (issue 16; src/lab/hotplate.ts, src/lab/heat.ts) through the
+// The hot plate and golden rain (src/lab/hotplate.ts, src/lab/heat.ts) through the
 // LabModel and the experiment file: a glass standing on a plate heats, one beside it does not;
 // PbI2 dissolves on heating and comes back on cooling, with the lead left dissolved at 60 °C on
 // the way down as PHREEQC computes it (tests/fixtures/chem/phreeqc-temperature.json); the

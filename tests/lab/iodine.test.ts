@@ -1,4 +1,4 @@
-// Iodine in the lab (issue 16 "Redox"): examples/iodine-starch-thiosulfate.json run through the
+// Iodine in the lab: examples/iodine-starch-thiosulfate.json run through the
 // world — FeCl₃ dropped into KI makes iodine (amber I₃⁻), starch shows it blue-black, thiosulfate
 // takes it back at once. Compared with the textbook's observations and with the stoichiometry,
 // which holds whatever the rate constants: every I₂ made took 2 Fe³⁺, every S₄O₆²⁻ took one I₂, so

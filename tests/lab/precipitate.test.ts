@@ -1,4 +1,4 @@
-// Solids in the liquid (issue 5): AgNO3 poured into NaCl gives white AgCl that settles over
+// Solids in the liquid: AgNO3 poured into NaCl gives white AgCl that settles over
 // tens of seconds and that stirring lifts again; ammonia dripped into CuSO4 gives pale blue
 // Cu(OH)2 first and the deep blue ammine complex in excess.
 import { describe, expect, it } from 'vitest';
@@ -72,7 +72,7 @@ describe('precipitates', () => {
     expect(mg(r.solids_mg, 'Cu(OH)2')).toBe(0);
     expect((r.species_mol_L as Record<string, number>)['Cu(NH3)4+2']).toBeGreaterThan(0.01);
     [R, G, B] = hexRgb(r.color);
-    expect(B).toBeGreaterThan(2 * R); // deep royal blue (issue 16: not near-black)
+    expect(B).toBeGreaterThan(2 * R); // deep royal blue (not near-black)
     expect(B).toBeGreaterThan(2 * G);
     expect(B).toBeGreaterThan(0.5);
   }, 60_000);

@@ -1,4 +1,4 @@
-// Chemistry in the puddle (issue 17, docs/model.md "Chemistry in the puddle"): base dropped on the
+// Chemistry in the puddle (docs/model.md "Chemistry in the puddle"): base dropped on the
 // bench makes a basic puddle; acid dropped on it reacts where it lands. The whole puddle's pH is
 // compared with the closed form of a strong acid in excess over a strong base,
 // pH = −log10((c_a V_a − c_b V_b)/(V_a + V_b)), within 0.1 (activity coefficients aside).

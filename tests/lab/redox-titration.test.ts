@@ -1,4 +1,4 @@
-// A permanganate titration through the lab (issue 16 "Redox"): acidified FeSO₄ in a beaker,
+// A permanganate titration through the lab: acidified FeSO₄ in a beaker,
 // 0.02 M KMnO₄ dripped in while stirring, as particles through the world; the redox rate
 // process mno4-fe2 (src/chem/kinetics/redox.ts) runs in the container's chemistry step. Compared
 // with the stoichiometry (MnO₄⁻ + 5 Fe²⁺: the end point at n(Fe)/5c), not with the code's own

@@ -1,4 +1,4 @@
-// The action log replays headless bit for bit (issues 7 and 10): a session recorded through the
+// The action log replays headless bit for bit: a session recorded through the
 // lab model's own recorder API (poses, drops, squeezes, the tap, a reset) gives the same totals
 // and step count when replayed; a log that breaks an invariant is reported at the entry that
 // broke it; a version-1 log (written before the model owned recording) still replays.

@@ -1,4 +1,4 @@
-// Titration by drips through the world (issue 5): 25 mL of 0.1 M HCl with two drops of
+// Titration by drips through the world: 25 mL of 0.1 M HCl with two drops of
 // phenolphthalein, 0.1 M NaOH dripped in 0.05 mL drops (as particles) while stirring. The
 // endpoint — the bulk turns pink and stays pink — lies within 0.2 mL of 25 mL.
 import { describe, expect, it } from 'vitest';

@@ -1,5 +1,5 @@
 // A reload in the middle of a lesson restores its progress and notebook; corrupt saved data is
-// set aside with a message and the lesson starts fresh (issue 6; issue 7 storage faults).
+// set aside with a message and the lesson starts fresh.
 import 'fake-indexeddb/auto';
 import { describe, expect, it } from 'vitest';
 import { autosave, clearProgress, IndexedDbKV, type LabObservation, MemoryKV, restoreProgress } from '../../src/lesson/index';

@@ -1,5 +1,5 @@
-// The malformed-lesson corpus (issue 6; issue 7 bad input): every file is rejected quickly,
-// with a `file: path: message` line naming the field, every line clean (issue 18).
+// The malformed-lesson corpus: every file is rejected quickly,
+// with a `file: path: message` line naming the field, every line clean.
 import { readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
@@ -32,7 +32,7 @@ describe('malformed lessons', () => {
       const line = e.message.split('\n').find((l) => l.startsWith(`${f}: ${want.path}: `));
       expect(line, `no line for ${want.path} in:\n${e.message}`).toBeDefined();
       expect(line).toContain(want.message);
-      // one clean line per error (issue 18): no control, bidi or escape character from the file
+      // one clean line per error: no control, bidi or escape character from the file
       for (const l of e.message.split('\n')) {
         expect(l.startsWith(`${f}: `), l).toBe(true);
         expect(l, JSON.stringify(l)).not.toMatch(/[\p{Cc}\p{Cf}\u2028\u2029]/u);

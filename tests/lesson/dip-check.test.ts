@@ -1,4 +1,4 @@
-// The lesson check `dip` (issue 13: strips must be checkable): the last strip from a pad, the
+// The lesson check `dip` (strips must be checkable): the last strip from a pad, the
 // glass it was dipped in, and the printed chart's pH it matches. On the real lab model: a strip
 // dipped in 0.05 M sodium carbonate (pH 11.3 by the chemistry; the chart's steps are whole pH
 // units) passes 10..12 and fails 6..8; before any dip, in another glass, or from an unknown pad it

@@ -1,7 +1,7 @@
-// Lesson 11, the heat of neutralisation (issue 16): played through its own script, the liquid's
+// Lesson 11, the heat of neutralisation: played through its own script, the liquid's
 // rise the `temperature_rise` answer takes is the closed form n·ΔH/(m c_p) for the base that
-// reached the acid (NBS82 ΔH = −55.84 kJ/mol, c_p 4.18 J g⁻¹ K⁻¹, 1 g/mL) within 0.1 °C and the
-// issue's 6.8 °C within 0.5; the thermometer's highest reading is within its lag of it; a learner's
+// reached the acid (NBS82 ΔH = −55.84 kJ/mol, c_p 4.18 J g⁻¹ K⁻¹, 1 g/mL) within 0.1 °C and
+// 6.8 °C within 0.5; the thermometer's highest reading is within its lag of it; a learner's
 // answer 1 °C off is refused, and ΔH from the accepted ΔT lands within the question's tolerance
 // of the literature's −55.8 kJ/mol.
 import { describe, expect, it } from 'vitest';

@@ -1,4 +1,4 @@
-// Lesson 12, the permanganate titration of Fe²⁺ (issue 16): the self-indicating end point. For
+// Lesson 12, the permanganate titration of Fe²⁺: the self-indicating end point. For
 // learners with different hidden concentrations, the volume in the flask when the step's check
 // first holds (the pink stays) gives, by the stoichiometry the lesson teaches
 // (c = 5 × 0.0200 × V / 20), the learner's own Fe²⁺ concentration within 2 %, and that answer is

@@ -1,5 +1,5 @@
 // Every shipped lesson, played through headless by its own script, reaches completion and
-// passes (issue 6, tests). The titration's answer is also worked out from the notebook's curve.
+// passes. The titration's answer is also worked out from the notebook's curve.
 import { describe, expect, it } from 'vitest';
 import { equivalencePoint, playThrough } from '../../src/lesson/index';
 import { LESSON_FILES, loadLesson } from './helpers';
@@ -39,7 +39,7 @@ describe('lesson play-through', () => {
       const truth = r.player.unknowns.c_NaOH;
       expect(Math.abs(c - truth) / truth).toBeLessThan(0.1);
       expect(r.player.answer('conc', c)).toBe(true);
-      // The burette's readings (issue 13), worked out independently: it was filled with 51.66 mL and
+      // The burette's readings, worked out independently: it was filled with 51.66 mL and
       // reads down from its 0 mark, which holds 50 mL above the 50 mark 30 mm up the cavity (a 20 mm
       // taper from r 2 mm to the 5.75 mm bore, then 10 mm of bore); what it gave is what the flask gained.
       const taper = (Math.PI * 0.02 * (0.002 ** 2 + 0.002 * 0.00575 + 0.00575 ** 2)) / 3;

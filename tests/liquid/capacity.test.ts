@@ -1,4 +1,4 @@
-// Issue 11: the capacity of every preset at a tilt (the cavity below the plane through the
+// The capacity of every preset at a tilt (the cavity below the plane through the
 // lowest point of the rim) against an independent quadrature (closed-forms.ts).
 import { describe, expect, it } from 'vitest';
 import { PRESET_NAMES, preset } from '../../src/liquid/geometry/shape';

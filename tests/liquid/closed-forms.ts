@@ -1,4 +1,4 @@
-// Independent computations the liquid tests compare the model with (issue 11): Bessel
+// Independent computations the liquid tests compare the model with: Bessel
 // functions by their series, the first sloshing mode of a cylinder, its Stokes-layer decay by
 // direct numerical quadrature of the wall and bottom dissipation, the volume of a tilted
 // cavity by brute-force quadrature over rings, and the weir integrated along the rim from the

@@ -1,4 +1,4 @@
-// The inner wall's film above the liquid (issue 17, docs/model.md "The inner film",
+// The inner wall's film above the liquid (docs/model.md "The inner film",
 // src/liquid/films/inner-film.ts) against closed forms computed here: the Landau–Levich–Derjaguin
 // thickness h₀ = 0.94 ℓ_c (μU/σ)^(2/3) the falling surface leaves, Jeffreys' thinning
 // h = √(μx/(ρgt)) of the film that drains, its volume P·⅔·L^{3/2}·√(μ/(ρgt)); all of it back in

@@ -1,4 +1,4 @@
-// Issue 18 in the model: drops released while the particle pool is full wait and all arrive
+// The model's limits: drops released while the particle pool is full wait and all arrive
 // (conservation sees them on the way), and a surface that would need unbounded wave sub-steps
 // takes at most MAX_WAVE_SUBSTEPS, stays finite and says so in the report.
 import { describe, expect, it } from 'vitest';

@@ -1,4 +1,4 @@
-// Issue 11, properties (fast-check) over random taps, fills and shakes of upright glasses:
+// Properties (fast-check) over random taps, fills and shakes of upright glasses:
 // no glass holds more than its capacity plus the bulge for longer than 0.5 s (overfill.ts, the
 // `?ea` bound), volume is conserved to 1e-9 at every step, and a run is deterministic.
 import fc from 'fast-check';

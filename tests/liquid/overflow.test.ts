@@ -1,4 +1,4 @@
-// Issue 11: a glass overflows over its whole rim at the weir rate; the pour rate follows the
+// A glass overflows over its whole rim at the weir rate; the pour rate follows the
 // rim-integrated weir (independent integration, closed-forms.ts); exact tap and drop volumes,
 // no phantom liquid in flight, free fall of a drop, and pours that do not depend on dt.
 import { describe, expect, it } from 'vitest';
@@ -39,7 +39,7 @@ describe('overflow over the rim', () => {
     expect(c.head).toBeLessThan(1.3 * h);
     // steady: what the tap adds leaves over the rim and lands on the bench
     expect(c.outflowTotal).toBeGreaterThan(150 * ML);
-    // (what runs down its outside, issue 17, is on the glass until it reaches the bench)
+    // (what runs down its outside, is on the glass until it reaches the bench)
     expect(c.spilledFrom).toBeGreaterThan(0.9 * (c.outflowTotal - w.particles.totalVolume() - w.totals().onGlass) - 1 * ML);
     expect(w.spilled).toBeGreaterThan(100 * ML);
   });
@@ -163,7 +163,7 @@ describe('exact volumes and free fall', () => {
     while (w.particles.count > 0 && s++ < 120 * 60) w.step();
     expect(w.particles.count).toBe(0);
     expect(w.totals().inFlight).toBe(0);
-    // the beaker (335 mL to its brim) overflowed: what it holds plus what spilled (and what still wets its outside, issue 17) is the 400 mL
+    // the beaker (335 mL to its brim) overflowed: what it holds plus what spilled (and what still wets its outside) is the 400 mL
     expect(w.spilled).toBeGreaterThan(50 * ML);
     expect(Math.abs(w.container('C').volume + w.spilled + w.totals().onGlass - 400 * ML) / (400 * ML)).toBeLessThan(1e-9);
     expect(w.time).toBe(w.steps * dt);

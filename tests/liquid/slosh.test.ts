@@ -1,4 +1,4 @@
-// Issue 11: the first sloshing mode of a cylinder against ω² = g k tanh(kh), k = 1.8412/R, and
+// The first sloshing mode of a cylinder against ω² = g k tanh(kh), k = 1.8412/R, and
 // its e-folding time against the Stokes-layer estimate computed here by quadrature; the
 // spin-down of a stirred glass against h/√(νΩ); the surface stays stable.
 import { describe, expect, it } from 'vitest';

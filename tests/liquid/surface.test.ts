@@ -74,9 +74,9 @@ describe('wave heightfield', () => {
 });
 
 describe('sloshing', () => {
-  // Issue 11: a glass of water set down sloshes for many seconds (boundary-layer damping,
-  // e-folding ≈ 11 s for this beaker, tests/liquid/slosh.test.ts), not under one second as
-  // before; after 60 s the slosh is gone.
+  // A glass of water set down sloshes for many seconds (boundary-layer damping,
+  // e-folding ≈ 11 s for this beaker, tests/liquid/slosh.test.ts), not under one second;
+  // after 60 s the slosh is gone.
   it('a shaken beaker sloshes, and one set down settles within a minute', () => {
     const w = makeWorld('beaker-250', 0.5);
     const c = w.container('C');

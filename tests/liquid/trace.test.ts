@@ -1,4 +1,4 @@
-// Issue 11: `meniscus run FILE --trace OUT.ndjson --trace-hz N` writes one JSON line per sample
+// `meniscus run FILE --trace OUT.ndjson --trace-hz N` writes one JSON line per sample
 // with each container's volume, level, tilt, surface rms, heights, vortex, mixedness and the
 // totals; its last line agrees with the report; no progress bar when stderr is not a terminal.
 import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';

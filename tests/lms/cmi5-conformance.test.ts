@@ -1,4 +1,4 @@
-// cmi5 conformance (issue 14) against a real LRS: Ralph stores the statements; the LMS's part
+// cmi5 conformance against a real LRS: Ralph stores the statements; the LMS's part
 // (the fetch URL, LMS.LaunchData, cmi5LearnerPreferences, the AU's State document) is the stub
 // in front of it (tests/lms/lms-stub.mjs). Each test reads back what Ralph stored.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';

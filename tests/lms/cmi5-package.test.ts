@@ -1,5 +1,5 @@
 // @vitest-environment happy-dom
-// npm run package:cmi5 (issue 14; cmi5 §13–14): cmi5.xml with one AU per shipped lesson (url,
+// npm run package:cmi5 (cmi5 §13–14): cmi5.xml with one AU per shipped lesson (url,
 // masteryScore from the lesson's pass mark, moveOn, both languages) zipped with the built app.
 import { execFileSync } from 'node:child_process';
 import { mkdirSync, mkdtempSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';

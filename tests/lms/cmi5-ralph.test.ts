@@ -1,4 +1,4 @@
-// cmi5/xAPI against a real LRS (issue 6; issue 7 LRS faults): Ralph on 127.0.0.1 with basic
+// cmi5/xAPI against a real LRS (and under LRS faults): Ralph on 127.0.0.1 with basic
 // auth and the filesystem backend. A lesson's statements are sent, read back and checked for
 // order and content; Ralph is stopped mid-lesson and restarted, and nothing is lost or
 // duplicated; a retry after a lost response is answered 409 and counted as delivered.

@@ -1,4 +1,4 @@
-// cmi5 launch validation and the outbox under faults (issue 7): 401, 500, network errors and
+// cmi5 launch validation and the outbox under faults: 401, 500, network errors and
 // a lost response are retried with backoff; 409 counts as delivered; nothing is lost or sent
 // twice; a reload resumes from IndexedDB; corrupt saved data is set aside with a message.
 import 'fake-indexeddb/auto';

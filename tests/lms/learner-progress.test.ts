@@ -1,4 +1,4 @@
-// The learner's seed and saved progress in the app (issue 14): launch parameters refused whole
+// The learner's seed and saved progress in the app: launch parameters refused whole
 // with a warning; the per-browser id made once and kept; progress saved and restored under the
 // learner's scope only, with what the LMS kept taking precedence for the player.
 import { describe, expect, it } from 'vitest';

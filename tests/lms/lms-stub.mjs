@@ -1,4 +1,4 @@
-// The LMS side of a cmi5 launch, for the tests (issue 14), in front of a real Ralph LRS:
+// The LMS side of a cmi5 launch, for the tests, in front of a real Ralph LRS:
 //   POST /lms/fetch                      the one-time auth token (cmi5 §8.2)
 //   /xAPI/activities/state, /xAPI/agents/profile   the documents the LMS writes before launch
 //        (LMS.LaunchData, cmi5LearnerPreferences) and the AU's own state, kept in memory —

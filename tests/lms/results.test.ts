@@ -1,4 +1,4 @@
-// The teacher's results (issue 14) from statements the lab's own cmi5 client made (a lesson
+// The teacher's results from statements the lab's own cmi5 client made (a lesson
 // player through Cmi5Client, captured at the LRS's door): per lesson and learner the status,
 // score, answers, the learner's unknown beside their numeric answer, the time spent; a CSV that
 // spreadsheet programs open with Japanese intact; malformed statements counted and skipped;

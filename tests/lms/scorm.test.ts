@@ -1,5 +1,5 @@
 // @vitest-environment happy-dom
-// SCORM 1.2 (issue 6): the adapter against scorm-again's runtime acting as the LMS, with the
+// SCORM 1.2: the adapter against scorm-again's runtime acting as the LMS, with the
 // calls and values asserted; and the package: imsmanifest.xml and the built files in a zip.
 import { execFileSync } from 'node:child_process';
 import { mkdirSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';

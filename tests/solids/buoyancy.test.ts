@@ -1,4 +1,4 @@
-// Buoyancy and displacement (issue 17, docs/model.md "Beyond the paper: solids in the liquid"):
+// Buoyancy and displacement (docs/model.md "Beyond the paper: solids in the liquid"):
 // ice floats with ρ_ice/ρ_water of its volume under the surface (Archimedes: the submerged
 // volume is m/ρ_l), the level of a cylinder rises by exactly that volume over its cross-section,
 // and the glass's level is the upright level of its liquid plus the submerged volume. Sinking

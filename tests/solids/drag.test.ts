@@ -1,4 +1,4 @@
-// Drag (issue 17, docs/model.md "Beyond the paper: solids in the liquid"): the terminal speed of a
+// Drag (docs/model.md "Beyond the paper: solids in the liquid"): the terminal speed of a
 // sphere sinking through water, measured in the model, against Stokes' law at small Reynolds
 // number and Newton's quadratic drag (C_D = 0.44) at large, within 20 %.
 import { describe, expect, it } from 'vitest';

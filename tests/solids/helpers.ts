@@ -1,4 +1,4 @@
-// Shared scaffolding for the solids tests (issue 17): a world with one upright glass of water
+// Shared scaffolding for the solids tests: a world with one upright glass of water
 // and solid bodies in it, stepped headless.
 import { cylinder } from '../../src/liquid/geometry/shape';
 import { Quat } from '../../src/liquid/math/quat';

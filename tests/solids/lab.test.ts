@@ -1,4 +1,4 @@
-// Solids in the lab (issue 17): a stir bar on a running hot plate spins at the plate's speed and
+// Solids in the lab: a stir bar on a running hot plate spins at the plate's speed and
 // drives the glass's vortex (ω → 2·c·Ω_bar, c = ½, a = half its length), a floating cube drifts
 // round with that vortex; a steep pour carries the ice out while a gentle one keeps it behind the
 // lip; the same file gives the same bits twice, and a recorded session replays bit for bit.

@@ -1,4 +1,4 @@
-// Melting (issue 17, docs/model.md "Beyond the paper: solids in the liquid"): ice in warm water
+// Melting (docs/model.md "Beyond the paper: solids in the liquid"): ice in warm water
 // melts into water of the same mass — liquid volume + ice volume × 0.917 (its mass as water) is
 // conserved to 1e-9, and the water primary's tracer with it; a cube's melt time against the closed
 // form t = s·ρ·L/(2hφT) for a constant temperature and wetted fraction; in the lab, the glass cools

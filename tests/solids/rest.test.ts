@@ -1,4 +1,4 @@
-// Bodies at rest stay at rest (issue 17, docs/model.md "Contact"): resolved corner by corner,
+// Bodies at rest stay at rest (docs/model.md "Contact"): resolved corner by corner,
 // a cube or a nail lying on a glass's bottom would creep; pressed onto it in still liquid (or
 // none) and slow, a body is held, as on the bench. In a stirred glass it is not: the vortex still
 // carries a floating cube round.

@@ -1,4 +1,4 @@
-// The burette (issue 13): flow against head follows the orifice law Q = C_d·A·√(2gh) within
+// The burette: flow against head follows the orifice law Q = C_d·A·√(2gh) within
 // 10 %, computed here independently from the burette's bore (π r² of the straight tube) and the
 // tip's stated geometry; drop by drop at a small opening with drops of 0.03–0.05 mL; the
 // stopcock conserves volume and moles; reading_mL reads down from 0 at the top.

@@ -1,4 +1,4 @@
-// The funnel that fills a burette (issue 13): a file that puts it over the burette's top seats it
+// The funnel that fills a burette: a file that puts it over the burette's top seats it
 // in the mouth (the height computed here from the burette's stated bore and the funnel's stated
 // stem); it runs out by the orifice law on its 5 mm stem (Q = C_d·(π d²/4)·√(2gh), the head from
 // the cone's closed-form volume); a beaker poured into it fills the burette, with volume and

@@ -1,4 +1,4 @@
-// The meniscus (issue 13) against closed forms and an independent computation: a hemisphere in
+// The meniscus against closed forms and an independent computation: a hemisphere in
 // a capillary (a ≪ l_c: wall height a, mean height a/3), the plate meniscus √2·l_c at the wall of
 // a wide tube (a ≫ l_c), the vertical force balance 2πaγ = ρg·(volume of the meniscus) +
 // (2γ/b)·πa² that any solution of the Young–Laplace equation obeys, and at the burette's own

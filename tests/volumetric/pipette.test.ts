@@ -1,4 +1,4 @@
-// The volumetric pipette (issue 13): the `pipette` action fills it to its mark in one glass and
+// The volumetric pipette: the `pipette` action fills it to its mark in one glass and
 // delivers it into another; what arrives is the nominal volume within the class-A tolerance
 // (±0.02 mL at 10 mL, ±0.03 mL at 25 mL: ISO 648), the tip's residue stays in the pipette, and
 // volume and moles are conserved. A volume other than the pipette's nominal is refused.

@@ -1,4 +1,4 @@
-// The meniscus-reading lesson (issue 13) against readings worked out by hand from the glasses'
+// The meniscus-reading lesson against readings worked out by hand from the glasses'
 // stated dimensions: the cylinder reads what it holds, the burette and the graduated pipette
 // read down from their 0 marks (the volume below the lowest mark is a taper and a straight run
 // of bore, closed-form frusta and cylinders). The play-through's answers are the player's

@@ -1,4 +1,4 @@
-// The burette's and the pipette's inputs as model state (issue 13): the recorder logs them
+// The burette's and the pipette's inputs as model state: the recorder logs them
 // (action-log ops 7 and 8), a snapshot keeps an open stopcock and its hanging drop, and a restore
 // goes on from there exactly as the uninterrupted run does; reset closes the stopcock.
 import { describe, expect, it } from 'vitest';

@@ -1,4 +1,4 @@
-// A burette titration headless (issue 13): the `stopcock` action turns the stopcock evenly
+// A burette titration headless: the `stopcock` action turns the stopcock evenly
 // through the model's input; and a script that watches the flask (a feedback driver writing only
 // the model's inputs) finds the phenolphthalein end point within 0.05 mL of the equivalence
 // volume c_b·V_b / c_a, read off the burette's scale (reading_mL) as a learner would.

@@ -1,4 +1,4 @@
-// WebGL context loss and restore (issue 7 "Faults"). three.js's renderer already calls
+// WebGL context loss and restore. three.js's renderer already calls
 // preventDefault() on `webglcontextlost` (so the browser may restore the context) and rebuilds
 // its GPU state on `webglcontextrestored`; every geometry and texture is uploaded again on the
 // next render. The lab keeps stepping the model meanwhile (render() is a no-op while the context

@@ -1,4 +1,4 @@
-// A small status line for faults and storage (issue 7): the context was lost, the autosave was
+// A small status line for faults and storage: the context was lost, the autosave was
 // corrupt and set aside, the storage is full. textContent only (never markup), role="status"
 // so screen readers announce it; styled by notice.css (a file: the CSP allows no inline style).
 

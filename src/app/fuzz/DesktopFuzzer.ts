@@ -1,4 +1,4 @@
-// Seeded random desktop input (issue 7 "?fuzz"): real DOM events dispatched on the canvas and
+// Seeded random desktop input: real DOM events dispatched on the canvas and
 // the window, so they take the same path as a learner's mouse and keyboard (DesktopInput's
 // listeners): pointer moves, drags of glassware (aimed at a random object's grab point half the
 // time), right-drags, wheel, keys, clicks on droppers and on the toolbar's buttons. One action

@@ -1,4 +1,4 @@
-// Seeded random VR input through IWER (issue 7 "?fuzz" with ?xr=emulate): controller poses
+// Seeded random VR input through IWER (?fuzz with ?xr=emulate): controller poses
 // near the glassware (and sometimes anywhere in reach), wrist turns, grip (squeeze), trigger,
 // switches between controllers and tracked hands, hand poses and pinches, and the headset's
 // pose. IWER turns these into real XRInputSource events and poses, which XRInput reads.

@@ -1,4 +1,4 @@
-// ?fuzz and ?ea (issue 7, after PhET's `?fuzz&ea`): wires the action recorder, the invariant
+// ?fuzz and ?ea (after PhET's `?fuzz&ea`): wires the action recorder, the invariant
 // checks and the seeded fuzzers onto a running lab, and installs `window.meniscusDebug`, a
 // frozen read-only hook for the fuzz and soak scripts: status(), log(), listeners(), gpu().
 // A broken invariant is reported once with console.error, naming the seed; the full action log

@@ -1,4 +1,4 @@
-// "Reset asks first" (issue 6): a confirmation in the page's DOM (not window.confirm, which
+// "Reset asks first": a confirmation in the page's DOM (not window.confirm, which
 // blocks the frame loop and cannot be styled, tested or shown beside VR). textContent only.
 // ask() resolves true for the confirm button, false for cancel, Escape or a click outside. The
 // dialog is built once and shown or hidden, so asking allocates no nodes or listeners (the soak

@@ -1,4 +1,4 @@
-// The lab autosave (issue 6 "Nothing is lost"; issue 7 storage faults). Every few seconds, when
+// The lab autosave, so that nothing is lost. Every few seconds, when
 // the page is hidden and on pagehide, the lab's snapshot goes to a key-value store (IndexedDB in
 // the browser: src/lesson/autosave.ts's IndexedDbKV). On load it is validated (the envelope with
 // zod, then the snapshot by restore(), which throws naming the field) and restored. A record that

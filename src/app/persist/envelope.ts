@@ -1,4 +1,4 @@
-// What the lab autosave writes (issue 6 "Nothing is lost", issue 7 corrupt storage): a versioned
+// What the lab autosave writes: a versioned
 // envelope around the lab snapshot (src/lab/lab-snapshot.ts), validated with zod on load so a
 // damaged or foreign record is recognised before anything is restored from it.
 

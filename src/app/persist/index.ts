@@ -1,4 +1,4 @@
-// Wires the lab autosave onto a running lab (issue 6 "Nothing is lost"):
+// Wires the lab autosave onto a running lab:
 //   - the lab model's snapshot (LabModel.snapshot, src/lab/lab-snapshot.ts) autosaves to
 //     IndexedDB (LabAutosave), and again right after a Reset;
 //   - on load the last save of this bench is restored through the model (LabModel.restore);
@@ -6,7 +6,7 @@
 //     particles and the tap come back; the poses of held objects do not, so nothing is left
 //     pouring in mid-air).
 // Reset itself (asking first, then LabModel.reset) is the Lab's. A lesson's lab is saved under
-// the learner's scope (issue 14), so another learner or seed never gets it back. `window.meniscusAutosave.status()`
+// the learner's scope, so another learner or seed never gets it back. `window.meniscusAutosave.status()`
 // is a read-only view for tests.
 
 import { IndexedDbKV, type KeyValueStore } from '../../lesson/autosave';

@@ -1,4 +1,4 @@
-// The teacher's results page (issue 14): the LRS endpoint and credentials are typed into the
+// The teacher's results page: the LRS endpoint and credentials are typed into the
 // page and kept in its memory only (the form is never submitted — its submit is handled here,
 // and it says POST, so not even a failed script would put them in the URL; never stored or
 // logged); "Load" reads the statements (src/lms/lrsQuery.ts) and shows one row per lesson and

@@ -1,4 +1,4 @@
-// Entry point of results.html (issue 14), the teacher's view of an LRS: the language (?lang,
+// Entry point of results.html, the teacher's view of an LRS: the language (?lang,
 // the lab's saved choice, the browser's), the language switcher, and the results page. Part of
 // the same static build as the lab (vite.config.ts: a second input); runs under the strict CSP
 // (the school's connect-src must name its LRS: docs/lms.md).

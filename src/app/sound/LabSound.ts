@@ -1,8 +1,8 @@
-// The lab's sound (issue 15): Web Audio synthesis, no samples. Pouring is filtered noise
+// The lab's sound: Web Audio synthesis, no samples. Pouring is filtered noise
 // whose loudness follows the flow into the receiving glass and whose pitch rises as that
 // glass fills (a real glass's air column shortens); a drop is a short falling blip; a glass
 // set down on the bench clinks; a burette's stopcock ticks when it turns; stirring is a soft
-// swish at the rod's pace; gas bubbling out of a liquid fizzes (issue 16). The audio context is made only after a user gesture (a key or a
+// swish at the rod's pace; gas bubbling out of a liquid fizzes. The audio context is made only after a user gesture (a key or a
 // pointer press), so it never starts on its own; it stays silent while sound is off in the
 // preferences, and in automated tests (navigator.webdriver). Everything it follows comes
 // from the lab's report and the model's state.

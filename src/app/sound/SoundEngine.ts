@@ -1,6 +1,6 @@
-// Web Audio synthesis for the lab's sounds (issue 15): a looping noise buffer through a
+// Web Audio synthesis for the lab's sounds: a looping noise buffer through a
 // band-pass filter for pouring (gain from flow, centre frequency from the glass's fill) and
-// a low-pass for stirring, a high-pass crackle for a fizz (gas bubbling, issue 16: gain from the
+// a low-pass for stirring, a high-pass crackle for a fizz (gas bubbling: gain from the
 // gas's flow, with random pops of bursting bubbles); short oscillator envelopes for a drop, a
 // glass clink and the stopcock's tick. No
 // samples, no network; made only from a user gesture (LabSound).

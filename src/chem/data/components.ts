@@ -34,7 +34,7 @@ export const COMPONENTS: readonly ComponentData[] = [
   { id: 'Cu+2', charge: 2, elements: { Cu: 1 }, molarMass_g_mol: 63.546 },
   { id: 'Fe+3', charge: 3, elements: { Fe: 1 }, molarMass_g_mol: 55.845 },
   { id: 'Ba+2', charge: 2, elements: { Ba: 1 }, molarMass_g_mol: 137.327 },
-  // Stockroom of issue 16 (non-redox): zinc, aluminium, calcium, magnesium, bromide.
+  // The ion tests' stockroom (non-redox): zinc, aluminium, calcium, magnesium, bromide.
   { id: 'Zn+2', charge: 2, elements: { Zn: 1 }, molarMass_g_mol: 65.38 },
   { id: 'Al+3', charge: 3, elements: { Al: 1 }, molarMass_g_mol: 26.982 },
   { id: 'Ca+2', charge: 2, elements: { Ca: 1 }, molarMass_g_mol: 40.078 },
@@ -50,7 +50,7 @@ export const COMPONENTS: readonly ComponentData[] = [
   { id: 'NH3', charge: 0, elements: { N: 1, H: 3 }, molarMass_g_mol: 17.031 },
   { id: 'MnO4-', charge: -1, elements: { Mn: 1, O: 4 }, molarMass_g_mol: 118.936, gamma: [3, 0] },
   { id: 'I2', charge: 0, elements: { I: 2 }, molarMass_g_mol: 253.809 },
-  // Redox couples (issue 16): each oxidation state is its own component; electron transfer
+  // Redox couples: each oxidation state is its own component; electron transfer
   // between them is a rate process (src/chem/kinetics/redox.ts, data/redox-couples.ts).
   /** Iron(II) (FeSO₄); Fe³⁺ is Fe+3 above. */
   { id: 'Fe+2', charge: 2, elements: { Fe: 1 }, molarMass_g_mol: 55.845, gamma: [0, 0] },
@@ -69,9 +69,9 @@ export const COMPONENTS: readonly ComponentData[] = [
    * J. Am. Chem. Soc. 100 (1978) 3215). The starch–iodine complex is a species (species.ts).
    */
   { id: 'starch', charge: 0, elements: { C: 72, H: 120, O: 60 }, molarMass_g_mol: 1945.7 },
-  /** Phthalate dianion C₆H₄(COO)₂²⁻ (the pH 4.01 standard buffer, potassium hydrogen phthalate; issue 13). */
+  /** Phthalate dianion C₆H₄(COO)₂²⁻ (the pH 4.01 standard buffer, potassium hydrogen phthalate). */
   { id: 'Pht-2', charge: -2, elements: { C: 8, H: 4, O: 4 }, molarMass_g_mol: 164.116 },
-  /** Phosphate PO₄³⁻ (the pH 6.86 standard buffer, KH₂PO₄ + Na₂HPO₄; issue 13). */
+  /** Phosphate PO₄³⁻ (the pH 6.86 standard buffer, KH₂PO₄ + Na₂HPO₄). */
   { id: 'PO4-3', charge: -3, elements: { P: 1, O: 4 }, molarMass_g_mol: 94.971 },
   // Indicators, fully deprotonated forms.
   /** Phenolphthalein dianion P²⁻ (C20H12O4²⁻), the pink form. */

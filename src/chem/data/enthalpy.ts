@@ -73,7 +73,7 @@ export const AQUEOUS_ENTHALPY: readonly EnthalpyData[] = [
   f('Cu(NH3)4+2', -348.5, 'NBS82'),
   f('FeOH+2', -290.8, 'NBS82'),
   f('I3-', -51.5, 'NBS82'),
-  // the stockroom's coming ions (issue 16 "More of the stockroom"), by their PHREEQC ids
+  // the ions of the ion tests and the redox shelf, by their PHREEQC ids
   f('Fe+2', -89.1, 'NBS82'),
   f('Zn+2', -153.89, 'NBS82'),
   f('Al+3', -531, 'NBS82'),
@@ -101,7 +101,7 @@ export const SOLID_ENTHALPY: readonly EnthalpyData[] = [
   f('Fe(OH)3', -823.0, 'NBS82'),
   f('BaSO4', -1473.2, 'NBS82'),
   f('BaCO3', -1216.3, 'NBS82 (witherite)'),
-  // the coming ion-test solids (issue 16), by their likely ids
+  // the ion tests' solids
   f('AgBr', -100.37, 'NBS82'),
   f('Ag2O', -31.05, 'NBS82'),
   f('Mg(OH)2', -924.54, 'NBS82 (brucite)'),

@@ -1,5 +1,5 @@
 /**
- * Redox couples (issue 16, docs/chemistry.md "Redox"): standard reduction half-reactions
+ * Redox couples (docs/chemistry.md "Redox"): standard reduction half-reactions
  * written in the tableau's component basis (data/components.ts),
  *     Σ ox[j]·component_j + n e⁻  →  Σ red[j]·component_j   (+ water, not a component),
  * with E° in volts at 25 °C against the standard hydrogen electrode. Each oxidation state is

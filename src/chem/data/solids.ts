@@ -34,7 +34,7 @@ export const SOLIDS: readonly SolidData[] = [
   { id: 'Fe(OH)3', name: 'iron(III) hydroxide (amorphous)', stoich: { 'Fe+3': 1, 'H+': -3 }, logKsp: 4.891, source: 'phreeqc Fe(OH)3(a) (fresh precipitate; minteq.v4 ferrihydrite 3.191)', molarMass_g_mol: 106.87, colour: '#9b4a1e', scatter_L_g_cm: 10 },
   { id: 'BaSO4', name: 'barium sulfate', stoich: { 'Ba+2': 1, 'SO4-2': 1 }, logKsp: -9.98, source: 'minteq.v4 Barite', molarMass_g_mol: 233.39, colour: '#f7f7f7', scatter_L_g_cm: 4 },
   { id: 'BaCO3', name: 'barium carbonate', stoich: { 'Ba+2': 1, 'CO3-2': 1 }, logKsp: -8.57, source: 'minteq.v4 Witherite', molarMass_g_mol: 197.34, colour: '#f6f6f6', scatter_L_g_cm: 4 },
-  // The solids of the classic ion tests (issue 16). Fresh precipitates: the amorphous or
+  // The solids of the classic ion tests. Fresh precipitates: the amorphous or
   // hydrous phase where minteq.v4 has one, not the aged mineral.
   { id: 'Ag2O', name: 'silver(I) oxide', stoich: { 'Ag+': 2, 'H+': -2 }, logKsp: 12.574, source: 'minteq.v4 Ag2O', molarMass_g_mol: 231.735, colour: '#4b3020', scatter_L_g_cm: 5 },
   // minteq.v4's own "Pb(OH)2" (8.15, Ksp 10^−19.9) would never redissolve in excess NaOH; the white

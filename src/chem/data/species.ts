@@ -43,7 +43,7 @@ export const SPECIES: readonly SpeciesData[] = [
   s('NH4+', { NH3: 1, 'H+': 1 }, 9.244, 'minteq.v4 [NIST46.3]; phreeqc 9.252', [2.5, 0]),
   s('HAc', { 'Ac-': 1, 'H+': 1 }, 4.757, 'minteq.v4 H(Acetate) [NIST46.4]'),
   s('HSCN', { 'SCN-': 1, 'H+': 1 }, -1.28, 'NIST46 (HSCN is a strong acid)'),
-  // Buffers (issue 13): phthalate and phosphate, no alkali ion pairs (Davies activities only)
+  // Buffers: phthalate and phosphate, no alkali ion pairs (Davies activities only)
   s('HPht-', { 'Pht-2': 1, 'H+': 1 }, 5.408, 'phthalic acid pKa2 5.408 (Hamer, Pinching & Acree 1945; CRC)'),
   s('H2Pht', { 'Pht-2': 1, 'H+': 2 }, 8.351, 'phthalic acid pKa1 2.943 + pKa2 5.408 (Hamer, Pinching & Acree 1945; CRC)'),
   s('HPO4-2', { 'PO4-3': 1, 'H+': 1 }, 12.375, 'minteq.v4 [NIST46.3] (pKa3 12.375)', [5, 0]),
@@ -149,7 +149,7 @@ export const SPECIES: readonly SpeciesData[] = [
   s('FeHPO4+', { 'Fe+3': 1, 'H+': 1, 'PO4-3': 1 }, 22.292, 'minteq.v4 [NIST46.3]', [5.4, 0]),
   s('FeAc2+', { 'Fe+3': 1, 'Ac-': 2 }, 7.5723, 'minteq.v4 Fe(Acetate)2+ [NIST46.4]', [0, 0]),
   s('FeAc3', { 'Fe+3': 1, 'Ac-': 3 }, 9.5867, 'minteq.v4 Fe(Acetate)3 [NIST46.4]'),
-  // Zinc (issue 16): minteq.v4; the ammines, which minteq.v4 lacks, from llnl.dat
+  // Zinc: minteq.v4; the ammines, which minteq.v4 lacks, from llnl.dat
   s('ZnOH+', { 'Zn+2': 1, 'H+': -1 }, -8.997, 'minteq.v4 [NIST46.3]', [0, 0]),
   s('Zn(OH)2', { 'Zn+2': 1, 'H+': -2 }, -17.794, 'minteq.v4 [NIST46.3]'),
   s('Zn(OH)3-', { 'Zn+2': 1, 'H+': -3 }, -28.091, 'minteq.v4 [NIST46.3]', [0, 0]),
@@ -175,14 +175,14 @@ export const SPECIES: readonly SpeciesData[] = [
   s('Zn(NH3)2+2', { 'Zn+2': 1, NH3: 2 }, 4.259, 'llnl'),
   s('Zn(NH3)3+2', { 'Zn+2': 1, NH3: 3 }, 6.4653, 'llnl'),
   s('Zn(NH3)4+2', { 'Zn+2': 1, NH3: 4 }, 8.3738, 'llnl'),
-  // Aluminium (issue 16)
+  // Aluminium
   s('AlOH+2', { 'Al+3': 1, 'H+': -1 }, -4.997, 'minteq.v4 [NIST46.3]', [5.4, 0]),
   s('Al(OH)2+', { 'Al+3': 1, 'H+': -2 }, -10.094, 'minteq.v4 [NIST46.3]', [5.4, 0]),
   s('Al(OH)3', { 'Al+3': 1, 'H+': -3 }, -16.791, 'minteq.v4 [NIST46.3]'),
   s('Al(OH)4-', { 'Al+3': 1, 'H+': -4 }, -22.688, 'minteq.v4 [NIST46.3]', [4.5, 0]),
   s('AlSO4+', { 'Al+3': 1, 'SO4-2': 1 }, 3.89, 'minteq.v4 [NIST46.3]', [4.5, 0]),
   s('Al(SO4)2-', { 'Al+3': 1, 'SO4-2': 2 }, 4.92, 'minteq.v4 [Nord90]', [4.5, 0]),
-  // Calcium (issue 16)
+  // Calcium
   s('CaOH+', { 'Ca+2': 1, 'H+': -1 }, -12.697, 'minteq.v4 [NIST46.3]', [6, 0]),
   s('CaSO4', { 'Ca+2': 1, 'SO4-2': 1 }, 2.36, 'minteq.v4 [NIST46.3]'),
   s('CaNH3+2', { 'Ca+2': 1, NH3: 1 }, 0.1, 'minteq.v4 (-9.144 from NH4+) [NIST46.4]', [0, 0]),
@@ -194,7 +194,7 @@ export const SPECIES: readonly SpeciesData[] = [
   s('CaHCO3+', { 'Ca+2': 1, 'H+': 1, 'CO3-2': 1 }, 11.599, 'minteq.v4 [NIST46.3]', [6, 0]),
   s('CaCO3', { 'Ca+2': 1, 'CO3-2': 1 }, 3.2, 'minteq.v4 [NIST46.3]'),
   s('CaAc+', { 'Ca+2': 1, 'Ac-': 1 }, 1.18, 'minteq.v4 Ca(Acetate)+ [NIST46.4]', [0, 0]),
-  // Magnesium (issue 16)
+  // Magnesium
   s('MgOH+', { 'Mg+2': 1, 'H+': -1 }, -11.397, 'minteq.v4 [NIST46.3]', [6.5, 0]),
   s('MgSO4', { 'Mg+2': 1, 'SO4-2': 1 }, 2.26, 'minteq.v4 [NIST46.3]'),
   s('MgPO4-', { 'Mg+2': 1, 'PO4-3': 1 }, 4.654, 'minteq.v4 [SCD3.02 (1993 GMa)]', [5.4, 0]),
@@ -203,7 +203,7 @@ export const SPECIES: readonly SpeciesData[] = [
   s('MgCO3', { 'Mg+2': 1, 'CO3-2': 1 }, 2.92, 'minteq.v4 [NIST46.3]'),
   s('MgHCO3+', { 'Mg+2': 1, 'H+': 1, 'CO3-2': 1 }, 11.339, 'minteq.v4 [NIST46.3]', [4, 0]),
   s('MgAc+', { 'Mg+2': 1, 'Ac-': 1 }, 1.27, 'minteq.v4 Mg(Acetate)+ [NIST46.4]', [0, 0]),
-  // Bromide (issue 16)
+  // Bromide
   s('PbBr+', { 'Pb+2': 1, 'Br-': 1 }, 1.7, 'minteq.v4 [NIST46.3]', [0, 0]),
   s('PbBr2', { 'Pb+2': 1, 'Br-': 2 }, 2.6, 'minteq.v4 [NIST46.3]'),
   s('AgBr', { 'Ag+': 1, 'Br-': 1 }, 4.6, 'minteq.v4 [NIST46.3]'),
@@ -217,14 +217,14 @@ export const SPECIES: readonly SpeciesData[] = [
   s('BaAc+', { 'Ba+2': 1, 'Ac-': 1 }, 1.07, 'minteq.v4 Ba(Acetate)+ [NIST46.4]', [0, 0]),
   // Iodine
   s('I3-', { I2: 1, 'I-': 1 }, 2.87, 'NIST46 (K ≈ 740, Ramette & Sandford 1965)'),
-  // Starch–iodine (issue 16): the blue complex is I₃⁻ (with I₅⁻) held in the amylose helix.
+  // Starch–iodine: the blue complex is I₃⁻ (with I₅⁻) held in the amylose helix.
   // One 'starch' component is one binding site (components.ts). Apparent binding constant of
   // I₃⁻ to amylose taken as 1e5 L/mol (order of magnitude: published values run 1e4–1e6 with
   // the chain length); log K = 2.87 (I₃⁻) + 5.0. With it the complex shows at ~1e-6 M iodine,
   // the detection limit a textbook gives for the starch indicator (Harris, Quantitative
   // Chemical Analysis, ch. 16, "Starch as an indicator").
   s('starch-I3', { starch: 1, I2: 1, 'I-': 1 }, 7.87, 'I3- (2.87) + binding to amylose log K 5.0 (order of magnitude, see comment)'),
-  // Iron(II) (issue 16)
+  // Iron(II)
   s('FeOH+', { 'Fe+2': 1, 'H+': -1 }, -9.397, 'minteq.v4 [NIST46.3]', [5, 0]),
   s('Fe(OH)2(aq)', { 'Fe+2': 1, 'H+': -2 }, -20.494, 'minteq.v4 Fe(OH)2 [NIST46.3]', [0, 0]),
   s('Fe(OH)3-', { 'Fe+2': 1, 'H+': -3 }, -28.991, 'minteq.v4 [NIST46.3]', [5, 0]),

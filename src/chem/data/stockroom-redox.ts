@@ -1,5 +1,5 @@
 /**
- * The redox shelf of the stockroom (issue 16, docs/chemistry.md "Redox"): spread into STOCKROOM
+ * The redox shelf of the stockroom (docs/chemistry.md "Redox"): spread into STOCKROOM
  * (data/stockroom.ts). Same shape and units: conc_M in mol/L of the formula unit as written,
  * composition in mol of component per mol of formula unit; every entry is neutral.
  *

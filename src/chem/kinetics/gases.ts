@@ -1,4 +1,4 @@
-// Gases leaving a liquid (issue 16 "Gases", docs/kinetics.md): dissolved CO₂ (the H2CO3 species,
+// Gases leaving a liquid (docs/kinetics.md): dissolved CO₂ (the H2CO3 species,
 // CO₂(aq) + H₂CO₃) and free NH₃ above their Henry's-law solubility leave as RateProcesses.
 // Henry's law c = H·p with H(T) = H°·exp(B·(1/T − 1/298.15 K)), H° and B from Sander's compilation
 // (R. Sander, "Compilation of Henry's law constants (version 4.0) for water as solvent", Atmos.

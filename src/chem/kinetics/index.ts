@@ -1,4 +1,4 @@
-// The registry of slow processes (issue 16, docs/kinetics.md): every RateProcess a run may use.
+// The registry of slow processes (docs/kinetics.md): every RateProcess a run may use.
 // The lab gives a channel (one extent tracer) only to those whose reactants some primary of the
 // run holds (src/lab/rate-channels.ts), so a bench without them carries nothing extra.
 // Add a process here and it is integrated in every container's chemistry step.

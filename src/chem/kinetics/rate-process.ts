@@ -1,4 +1,4 @@
-// Slow processes of a liquid (issue 16, docs/kinetics.md): a reaction or a gas leaving, whose
+// Slow processes of a liquid (docs/kinetics.md): a reaction or a gas leaving, whose
 // progress is an *extent* ξ (mol) carried as one tracer channel of the liquid, so that a
 // container's component totals are Σ_j V_j·c_j + Σ_r ξ_r·ν_r (src/lab/primaries.ts). Each process
 // says what one mole of extent does to the components (ν, `stoich`) and how fast it goes now

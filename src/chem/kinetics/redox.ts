@@ -1,4 +1,4 @@
-// Electron transfer as rate processes (issue 16 "Redox", docs/chemistry.md "Redox"). Each
+// Electron transfer as rate processes (docs/chemistry.md "Redox"). Each
 // reaction pairs an oxidant couple with a reductant couple (data/redox-couples.ts); its
 // stoichiometry ν over the components follows from the two half-reactions (scaled to a common
 // number of electrons n), its equilibrium constant from their potentials,

@@ -1,4 +1,4 @@
-// Reactions at the surface of a solid in the liquid (issues 16 and 17, docs/kinetics.md
+// Reactions at the surface of a solid in the liquid (docs/kinetics.md
 // "Surface reactions"): a marble chip dissolving in acid and fizzing CO₂, a zinc granule or an
 // iron nail in acid giving H₂, and zinc or iron taking copper out of a Cu²⁺ solution
 // (displacement, the copper plated on the metal). One mol of extent consumes one mol

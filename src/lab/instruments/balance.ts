@@ -1,4 +1,4 @@
-// The electronic balance under a glass (issue 13): reads the glass plus its contents to 0.01 g.
+// The electronic balance under a glass: reads the glass plus its contents to 0.01 g.
 // Approximations (docs/model.md "Instruments"): the glass's mass is its wall — the inner
 // surface (side by the radius profile, plus the base disc) times the wall thickness times
 // borosilicate glass's density 2230 kg/m³ (fittings such as a stopcock are not counted); the

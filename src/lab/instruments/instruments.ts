@@ -1,4 +1,4 @@
-// The bench's instruments as model objects (issue 13): pH meters (ph-meter.ts), probe
+// The bench's instruments as model objects: pH meters (ph-meter.ts), probe
 // thermometers (thermometer.ts) and pads of pH test strips (ph-strip.ts), stepped by the lab
 // model after the chemistry, saved in its snapshots and read into its typed report; each
 // container's balance reading is in the report too (balance.ts). Inputs come only through

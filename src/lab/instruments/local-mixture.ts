@@ -1,4 +1,4 @@
-// The liquid at one point of a glass (issue 13): the mixing fractions of the lab's primary
+// The liquid at one point of a glass: the mixing fractions of the lab's primary
 // solutions in the container's interior colour plane (the vertical lattice through the axis,
 // src/liquid/colour/interior-plane.ts) at a local offset and height, as a one-litre Solution,
 // and its equilibrium pH from its own Speciator (warm-started). What a pH electrode or a test

@@ -1,4 +1,4 @@
-// The pH meter and its glass electrode (issue 13; docs/model.md "Instruments"). The probe's tip
+// The pH meter and its glass electrode (docs/model.md "Instruments"). The probe's tip
 // sits at a local offset and height in one glass; the electrode's pH follows the pH of the
 // local mixture there (local-mixture.ts) as a first-order lag, dpH_e/dt = (pH_local − pH_e)/τ,
 // τ = 2 s (a combination electrode's t90 of about 5 s). An electrode is never perfect: the

@@ -1,4 +1,4 @@
-// pH test strips, universal indicator paper (issue 13): a pad of strips; each dip wets a fresh
+// pH test strips, universal indicator paper: a pad of strips; each dip wets a fresh
 // strip in the liquid at the glass's surface (the top of the interior plane, where a strip
 // dipped a few mm meets it), and the strip takes the universal indicator's colour at the pH of
 // that local mixture (src/chem/indicatorPaper.ts), to compare with the printed chart. A strip

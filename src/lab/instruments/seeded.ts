@@ -1,4 +1,4 @@
-// Seeded draws for an instrument's imperfections (issue 13): FNV-1a of the instrument's id mixed
+// Seeded draws for an instrument's imperfections: FNV-1a of the instrument's id mixed
 // with a seed, then mulberry32 — integer arithmetic only, so Node and every browser draw the same
 // numbers. Returns n numbers in [0, 1).
 

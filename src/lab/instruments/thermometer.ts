@@ -1,4 +1,4 @@
-// The digital probe thermometer (issue 13; heat: issue 16, src/lab/heat.ts). It reads the
+// The digital probe thermometer (heat: src/lab/heat.ts). It reads the
 // temperature around its tip — the liquid's when the tip is under the surface of the glass it is
 // in, else the room's air — through the probe's first-order lag: a stainless-steel probe's t90 is
 // about 9 s in water (τ = t90/ln 10 ≈ 4 s, typical of a school probe thermometer's data sheet)

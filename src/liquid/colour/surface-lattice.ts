@@ -28,7 +28,7 @@ export const ADVECTION_CFL = 0.5;
 /** a visual (eddy) diffusivity for colour, m²/s: molecular dye diffusion (~1e-9) would need
  * hours; this makes a poured colour visibly spread within tens of seconds in a beaker */
 export const VISUAL_DIFFUSIVITY = 5e-5;
-/** the most sub-steps one call takes (issue 18: a hard cap per step). The examples' glassware
+/** the most sub-steps one call takes (a hard cap per step). The examples' glassware
  * needs at most 4; a 2 mm capillary needs about 200 at 1/120 s. Beyond the cap time is dropped
  * (the colour spreads more slowly than it would) and lastCapped says so. */
 export const MAX_LATTICE_SUBSTEPS = 16;
@@ -103,7 +103,7 @@ export class SurfaceLattice {
   /** sub-steps taken by the last step() / advect() */
   lastSubsteps = 0;
   lastAdvectSubsteps = 0;
-  /** whether the last step() (diffusion) or advection hit MAX_SUBSTEPS: time was dropped (issue 18) */
+  /** whether the last step() (diffusion) or advection hit MAX_SUBSTEPS: time was dropped */
   lastCapped = false;
   lastAdvectCapped = false;
 
@@ -510,7 +510,7 @@ export class SurfaceLattice {
       }
       v += s / P;
       // The segregated variance, floored at an invisible spread (MIXEDNESS_COLOUR_TOL of the
-      // colour's own size): rounding in the weights of one colour is not a mix (issue 11).
+      // colour's own size): rounding in the weights of one colour is not a mix.
       const bd = this.hi[k] > this.lo[k] ? Math.max(0, (this.hi[k] - m) * (m - this.lo[k])) : 0;
       const tol = MIXEDNESS_COLOUR_TOL * Math.max(Math.abs(this.hi[k]), Math.abs(this.lo[k]), Math.abs(m), 1e-9);
       v0 += Math.max(bd, tol * tol);

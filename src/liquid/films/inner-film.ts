@@ -1,5 +1,5 @@
 // The film a falling liquid leaves on a glass's inner wall (docs/model.md, "The inner film"):
-// the "inner wall above the liquid after a pour or a slosh, draining back". A WallFilm on
+// the inner wall above the liquid after a pour or a slosh, draining back. A WallFilm on
 // the inner profile (wall-film.ts, side 'inner'), stepped with the liquid's free-surface plane:
 // - a cell the surface uncovers keeps a film of the Landau–Levich–Derjaguin thickness
 //     h₀ = 0.94 ℓ_c Ca^(2/3),   Ca = μ U / σ,

@@ -23,13 +23,13 @@ export interface ContainerShape {
   /** glass wall thickness, m */
   wall: number;
   spout: Spout | null;
-  /** the volume scale or calibration mark printed on volumetric glassware (issue 13); absent on plain glass */
+  /** the volume scale or calibration mark printed on volumetric glassware; absent on plain glass */
   scale?: VolumeScale;
-  /** a stopcock at the bottom of the cavity (a burette, issue 13) */
+  /** a stopcock at the bottom of the cavity (a burette) */
   stopcock?: boolean;
 }
 
-/** A printed volume scale (issue 13). Volumes in m³, heights in m above the inside bottom. */
+/** A printed volume scale. Volumes in m³, heights in m above the inside bottom. */
 export interface VolumeScale {
   /** 'up': reads the volume held (a cylinder, a graduated pipette read as held); 'down': reads from 0 at the top (a burette); 'mark': one calibration mark */
   direction: 'up' | 'down' | 'mark';
@@ -63,7 +63,7 @@ export interface CylinderDims {
 
 export function makeShape(kind: ShapeKind, points: ProfilePoint[], wall: number, spout: Spout | null): ContainerShape {
   // The outflow is the weir integrated along the rim's actual shape (pouring/rim-weir.ts), not
-  // a fixed opening width (issue 11).
+  // a fixed opening width.
   return { kind, profile: new RadiusProfile(points), wall, spout };
 }
 
@@ -135,7 +135,7 @@ export function graduatedCylinder(d: CylinderDims, wall = 0.0015): ContainerShap
   ], wall, { azimuth: 0, depth: 0.003, halfWidth: 0.5 });
 }
 
-/** Named glassware with real-world dimensions (inner), in metres; the volumetric glassware of issue 13 in volumetric/glassware.ts. */
+/** Named glassware with real-world dimensions (inner), in metres; the volumetric glassware is in volumetric/glassware.ts. */
 export const PRESETS = {
   ...VOLUMETRIC_PRESETS,
   'beaker-250': () => beaker({ radius: 0.0335, height: 0.095 }),

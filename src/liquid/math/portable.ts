@@ -1,4 +1,4 @@
-// Portable elementary functions (issue 10, "the same physics, bit for bit"): exp, log, pow,
+// Portable elementary functions, so the physics is the same bit for bit everywhere: exp, log, pow,
 // sin, cos, tan, atan, atan2, acos, tanh, cbrt and hypot built only from +, −, ×, ÷, sqrt, floor and
 // exact power-of-two scaling, which IEEE 754 makes the same on every engine. Math.sin & co.
 // are not: Node 20's V8 and Chromium's differ in the last bit for about one input in ten

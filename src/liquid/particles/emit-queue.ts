@@ -1,5 +1,5 @@
-// Particles a source released while the particle pool was full (MODEL.md §1; issue 18: "drops
-// vanish when the pool is full"). Each waits here, in order, with its position, velocity,
+// Particles a source released while the particle pool was full (MODEL.md §1), so that drops
+// do not vanish when the pool is full. Each waits here, in order, with its position, velocity,
 // volume (m³) and tracer amounts, until the pool has room; meanwhile it counts as liquid in
 // flight, so the world's conservation sees it and nothing is lost. Struct of arrays; it grows
 // (doubling) only when more wait than ever before, never per step.

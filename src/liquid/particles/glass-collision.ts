@@ -37,7 +37,7 @@ export function collideWithGlass(c: Container, P: ParticlePool, i: number, dt: n
   const br = c.boundRadius;
   if (dx * dx + dy * dy + dz * dz > br * br) {
     // Outside the bound now; a fast particle may still have passed through the glass within the
-    // step (straight through an empty glass's bottom): test the step's segment (issue 11).
+    // step (straight through an empty glass's bottom): test the step's segment.
     if (!prev) return false;
     const sx = P.px[i] - prev.x;
     const sy = P.py[i] - prev.y;
@@ -74,7 +74,7 @@ export function collideWithGlass(c: Container, P: ParticlePool, i: number, dt: n
   else _w.set(P.px[i] - P.vx[i] * dt, P.py[i] - P.vy[i] * dt, P.pz[i] - P.vz[i] * dt);
   c.toLocal(_w, _p);
   // It came down through the mouth within the step (above the rim then, below it now): it
-  // entered the cavity where its path crossed the rim's plane, whatever the step (issue 11).
+  // entered the cavity where its path crossed the rim's plane, whatever the step.
   if (_p.y > H && _l.y <= H) {
     const t = (_p.y - H) / (_p.y - _l.y);
     const cx = _p.x + t * (_l.x - _p.x);

@@ -3,7 +3,7 @@
 // drawn in proportion to the weir flow there (rim-weir.ts: a thin stream at the spout, or an
 // overflow all round the brim), at the local weir exit speed C_d·√(2g·h) along the stream
 // direction plus the velocity of that rim point. The world releases whole particles' worth (and
-// the remainder, as one smaller particle, when the flow stops; issue 11).
+// the remainder, as one smaller particle, when the flow stops).
 // Units: m, m/s, m³.
 
 import type { Container } from '../container';

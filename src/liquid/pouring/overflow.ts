@@ -1,4 +1,4 @@
-// How much liquid leaves a container over its rim in one step (MODEL.md §1, pouring; issue 11).
+// How much liquid leaves a container over its rim in one step (MODEL.md §1, pouring).
 // The volume above the capacity at the current tilt stands as a head over the rim and flows
 // out at the rim-integrated weir rate (rim-weir.ts). Over a step the free surface falls as
 // liquid leaves, ds = −dV/A with A the free surface's area there, so the outflow obeys

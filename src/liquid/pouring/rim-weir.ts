@@ -1,4 +1,4 @@
-// Outflow over the rim of a container (MODEL.md §1, pouring; issue 11): the sharp-crested weir
+// Outflow over the rim of a container (MODEL.md §1, pouring): the sharp-crested weir
 // law applied to each element of the rim (or spout edge) and integrated along its wetted part,
 //   Q(s) = C_d · (2/3)·√(2g) · ∮ max(0, s − e(φ))^{3/2} dl_h(φ)
 // where e(φ) = n·p(φ) is the world height of the rim point at local azimuth φ (plane offset,

@@ -39,7 +39,7 @@ export const KIND_INFO: Readonly<Record<SolidKind, KindInfo>> = {
 };
 
 /**
- * The material a body's surface reaction consumes (issue 16/17, src/chem/kinetics/surface.ts),
+ * The material a body's surface reaction consumes (src/chem/kinetics/surface.ts),
  * kg/mol: calcite CaCO₃ 100.087 g/mol, zinc 65.38 g/mol, iron 55.845 g/mol (IUPAC 2021 atomic
  * weights; a nail's steel taken as iron). Ice and the
  * PTFE of a stir bar take no part.

@@ -12,7 +12,7 @@
 import * as pm from '../math/portable';
 
 export const CFL_SQ_TARGET = 0.3;
-/** the most wave sub-steps one step takes (issue 18). Past it each sub-step is held at the CFL
+/** the most wave sub-steps one step takes. Past it each sub-step is held at the CFL
  * limit and the waves fall behind real time (they slow, never blow up); `lastCapped` says so. */
 export const MAX_WAVE_SUBSTEPS = 64;
 /** e-folding time of the damping of the surface velocity of a bare heightfield, s (amplitudes decay

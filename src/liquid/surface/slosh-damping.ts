@@ -1,4 +1,4 @@
-// Damping of the first sloshing mode of a circular cylinder of water (MODEL.md §2; issue 11),
+// Damping of the first sloshing mode of a circular cylinder of water (MODEL.md §2),
 // from the viscous boundary layers (Stokes layers) on its wall and bottom, plus the small
 // bulk loss 2νk². The derivation is in docs/model.md ("How long a glass sloshes"):
 //   mode: η = a·J₁(kr)·cos θ·cos ωt, k = j/R (j = 1.8412, J₁′(j) = 0), ω² = g·k·tanh(kh);

@@ -1,4 +1,4 @@
-// Free delivery through a glass tip (issue 13): the orifice law Q = C_d·(π d²/4)·√(2 g h) on the
+// Free delivery through a glass tip: the orifice law Q = C_d·(π d²/4)·√(2 g h) on the
 // head h above the tip, shared by the burette's stopcock and the pipette (src/lab/burette.ts,
 // src/lab/pipette.ts), and the time a volumetric pipette takes to run out to its residue, which
 // the `pipette` action waits for. C_d = 0.61 (a sharp-edged orifice), d = 0.7 mm. SI units.

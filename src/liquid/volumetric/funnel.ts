@@ -1,4 +1,4 @@
-// Where a funnel stands (issue 13, docs/model.md "The funnel"): a funnel set over a narrow glass
+// Where a funnel stands (docs/model.md "The funnel"): a funnel set over a narrow glass
 // — a burette's top, a volumetric flask's neck — whose mouth is wider than its stem and narrower
 // than its cone stands in that mouth, the stem FUNNEL_STEM_INSERT inside the rim. Shared by the
 // experiment loader (a file that places a funnel over a burette) and the lab (a funnel let go

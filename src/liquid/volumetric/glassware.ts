@@ -1,4 +1,4 @@
-// Volumetric glassware (issue 13): the 50 mL burette, the 10 and 25 mL volumetric pipettes,
+// Volumetric glassware: the 50 mL burette, the 10 and 25 mL volumetric pipettes,
 // the 10 mL graduated pipette, the 10, 100 and 250 mL graduated cylinders and the 100 and
 // 250 mL volumetric flasks, and the funnel that fills a burette, as inner radius profiles with their printed scale or calibration
 // mark. Dimensions follow class-A catalogue items (docs/model.md "Volumetric glassware" names

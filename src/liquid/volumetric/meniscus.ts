@@ -1,4 +1,4 @@
-// The meniscus in a round tube (issue 13): the axisymmetric Young–Laplace surface of a liquid
+// The meniscus in a round tube: the axisymmetric Young–Laplace surface of a liquid
 // wetting the glass, from the capillary length l_c = √(γ/(ρg)) (2.71 mm for water at 20 °C) and
 // the tube's inner radius a. In arc length s along the profile, with ψ the surface's slope angle,
 //   dr/ds = cos ψ,  dz/ds = sin ψ,  dψ/ds = z/l_c² + 2/b − sin ψ / r

@@ -1,4 +1,4 @@
-// Reading a volumetric scale (issue 13). The scale is calibrated for the bottom of the
+// Reading a volumetric scale. The scale is calibrated for the bottom of the
 // meniscus: a mark for reading R sits where the meniscus bottom is when the glass holds the
 // volume R stands for, i.e. at the flat level holding that volume minus the meniscus's mean
 // height (meniscus.ts). So the true reading is a function of the volume alone — `reading_mL`

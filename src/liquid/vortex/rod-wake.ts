@@ -1,4 +1,4 @@
-// The glass rod in the liquid, MODEL.md §4 and issue 3: its wake on the surface grid and the
+// The glass rod in the liquid, MODEL.md §4: its wake on the surface grid and the
 // volume it displaces. The wake is a dipole kick: liquid heaps up ahead of the moving rod and
 // drops behind it, Gaussian in the distance from the rod, added to the current heights only
 // (a velocity kick in the leapfrog wave scheme of §2), with the mean over the touched active

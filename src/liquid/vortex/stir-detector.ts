@@ -7,8 +7,8 @@
 // Rules (the paper's): motion that keeps one direction makes a vortex of that direction; motion
 // with the vortex raises |ω| toward the rod's target, motion against it lowers |ω|; motion against
 // it for longer than REVERSAL_TIME destroys it and starts one the other way; with no stirring
-// the core spins down through the bottom's (Ekman) boundary layer, dΩ/dt = −Ω·√(νΩ)/h (issue 11,
-// docs/model.md: e-folding time of order h/√(νΩ)), integrated exactly:
+// the core spins down through the bottom's (Ekman) boundary layer, dΩ/dt = −Ω·√(νΩ)/h
+// (docs/model.md: e-folding time of order h/√(νΩ)), integrated exactly:
 // Ω(t + dt)^{−1/2} = Ω(t)^{−1/2} + √ν·dt/(2h). The other relaxations are exact exponentials, so
 // any dt is stable. Units: m, s, rad, 1/s.
 
@@ -187,7 +187,7 @@ export class StirDetector {
   }
 
   /**
-   * A magnetic stir bar drives the liquid (issue 17): |ω| relaxes toward |target| (1/s, signed:
+   * A magnetic stir bar drives the liquid: |ω| relaxes toward |target| (1/s, signed:
    * + ccw) with SPIN_UP_TIME, the core radius is the bar's half length `a` (m); a vortex turning
    * the other way is braked first, then reversed.
    */
