@@ -98,6 +98,10 @@ export class Container {
   /** bounding sphere in the world (centre, radius) */
   readonly boundCentre = new Vec3();
   boundRadius = 0;
+  /** at rest and not stepped: the world skips it until something touches it (sleep.ts) */
+  asleep = false;
+  /** consecutive steps it has ended at rest (it sleeps after SLEEP_AFTER_STEPS) */
+  quietSteps = 0;
 
   /** `latticeChannels`: how many of the tracers the colour lattices carry (3: the dye only; up to `tracers`) */
   constructor(spec: ContainerSpec, tracers: number, latticeChannels = COLOUR_CHANNELS) {
@@ -182,8 +186,18 @@ export class Container {
     this.surface.setAcceleration(_v.x, _v.z, g);
   }
 
+  /**
+   * Wakes a sleeping glass: it is stepped again from this step on (anything that changes it from
+   * outside the world's step — the lab's chemistry, a hand — may call it; liquid in or out does).
+   */
+  wake(): void {
+    this.asleep = false;
+    this.quietSteps = 0;
+  }
+
   /** Adds liquid (absorbed particle): volume and tracer amounts, kicking the surface at (x, z). */
   absorb(vol: number, tracers: Float64Array, offset: number, localX: number, localZ: number, kick: number): void {
+    this.wake();
     this.volume += vol;
     this.inflowTotal += vol;
     const K = this.tracer.length;
@@ -203,6 +217,7 @@ export class Container {
    * what the lattices hold where it leaves, the other tracers their well-mixed share.
    */
   withdraw(v: number, out: Float64Array, x = 0, z = 0): number {
+    this.wake();
     const take = Math.max(0, Math.min(v, this.volume));
     const f = this.volume > 0 ? take / this.volume : 0;
     const amount = this.amountScratch;

@@ -226,5 +226,7 @@ export function restoreWorld(w: LiquidWorld, raw: unknown): void {
   restoreWet(w.wet, s.wet);
   w.queued.clear();
   const qs = s.queued;
+  // A restored world starts awake; its glasses fall asleep again as they would have.
+  w.wakeAll();
   if (qs) for (let i = 0; i < qs.count; i++) w.queued.push(qs.state[i * 7], qs.state[i * 7 + 1], qs.state[i * 7 + 2], qs.state[i * 7 + 3], qs.state[i * 7 + 4], qs.state[i * 7 + 5], qs.state[i * 7 + 6], qs.conc.slice(i * K, i * K + K));
 }

@@ -93,6 +93,11 @@ export class ContainerStirring {
     this.barA = Number.isFinite(a) ? a : 0;
   }
 
+  /** No vortex, no spiral waves, no rod and no bar: a step would change nothing here (sleep.ts). */
+  get still(): boolean {
+    return !this.active && this.detector.omega === 0 && this.barOmega === 0 && Number.isNaN(this.prevX);
+  }
+
   /** The volume the rods displace, m³. */
   static displaced(radius: number, submerged: number): number {
     return rodSubmergedVolume(radius, submerged);

@@ -23,6 +23,7 @@ import type { PuddleSpec } from './films/puddle';
 import type { Towel, TowelSpec } from './films/towel';
 import { SolidSystem } from './solids/solids';
 import type { SolidBody, SolidSpec } from './solids/body';
+import { glassAtRest, kinAtRest, SLEEP_AFTER_STEPS, type StepStart } from './sleep';
 
 export interface WorldOptions {
   /** fixed step, s (default 1/120) */
@@ -41,6 +42,22 @@ export interface WorldOptions {
   gravity?: number;
   /** the bench top the puddle lies on (x, z extent, m; default 2 m × 2 m round the origin) */
   bench?: PuddleSpec;
+  /** whether still glasses and solids sleep (default true; sleep.ts: it changes no result) */
+  sleep?: boolean;
+}
+
+/** Work the world's steps have done, cumulative: what a sleeping glass saves shows here. */
+export interface WorldWork {
+  /** containers stepped (awake), one per container per step */
+  containerSteps: number;
+  /** wave sub-steps of the surfaces */
+  waveSubsteps: number;
+  /** colour-lattice steps (diffusion and coupling) */
+  latticeSteps: number;
+  /** wall and inner film sub-steps, and the puddle's */
+  filmSubsteps: number;
+  /** solid-body sub-steps */
+  solidSubsteps: number;
 }
 
 export interface FaucetSpec {
@@ -73,6 +90,9 @@ const KICK = 0.04;
 const _rodScratch: RodInContainer = { submerged: 0, x: 0, z: 0, radius: 0 };
 const _hit: GlassHit = { x: 0, z: 0 };
 const _prev = new Vec3();
+const _axis = new Vec3();
+/** a moving rod wakes a sleeping glass whose bounding sphere it comes this close to, m */
+const ROD_WAKE_MARGIN = 0.02;
 
 export class LiquidWorld {
   readonly dt: number;
@@ -115,6 +135,11 @@ export class LiquidWorld {
   private readonly dripSink: DripSink;
   /** the solid bodies in the liquid: ice, marble chips, zinc granules, stir bars (issue 17, solids/) */
   readonly solids: SolidSystem;
+  /** the work done so far (tests count it; a still bench adds nothing) */
+  readonly work: WorldWork = { containerSteps: 0, waveSubsteps: 0, latticeSteps: 0, filmSubsteps: 0, solidSubsteps: 0 };
+  private sleepOn: boolean;
+  /** each container's volume, plane and displaced volume at the start of the step */
+  private readonly starts: StepStart[] = [];
 
   constructor(opts: WorldOptions = {}) {
     this.dt = opts.dt ?? 1 / 120;
@@ -135,6 +160,7 @@ export class LiquidWorld {
     this.emitConc = new Float64Array(K);
     this.queued = new EmitQueue(K);
     this.wet = new WetSurfaces(opts.bench ?? DEFAULT_BENCH, K);
+    this.sleepOn = opts.sleep ?? true;
     this.dripSink = {
       spawnDrop: (x, y, z, vx, vy, vz, vol, amounts, o, origin) => this.spawnDrop(x, y, z, vx, vy, vz, vol, amounts, o, origin),
       spilledDirect: (vol, amounts, o, origin) => {
@@ -149,6 +175,7 @@ export class LiquidWorld {
     if (this.byId.has(spec.id)) throw new Error(`duplicate container id ${JSON.stringify(spec.id)}`);
     const c = new Container({ gridN: this.gridN, ...spec }, this.tracers, this.latticeChannels);
     this.containers.push(c);
+    this.starts.push({ volume: 0, planeOffset: 0, displaced: 0 });
     this.byId.set(c.id, c);
     this.wet.addContainer(c);
     this.initial += c.volume;
@@ -321,6 +348,29 @@ export class LiquidWorld {
     return taken;
   }
 
+  /** Whether still glasses and solids sleep (sleep.ts). Turning it off wakes them all. */
+  get sleep(): boolean {
+    return this.sleepOn;
+  }
+
+  set sleep(on: boolean) {
+    this.sleepOn = on;
+    if (!on) this.wakeAll();
+  }
+
+  /** Wakes every glass and solid (a restored world starts awake). */
+  wakeAll(): void {
+    for (const c of this.containers) c.wake();
+    this.solids.wakeAll();
+  }
+
+  /** How many glasses are asleep. */
+  sleepingCount(): number {
+    let n = 0;
+    for (const c of this.containers) if (c.asleep) n++;
+    return n;
+  }
+
   /** Sets the clock (a restored snapshot): later steps count on from this time and step count. */
   setClock(time: number, steps: number): void {
     this.time = time;
@@ -336,9 +386,28 @@ export class LiquidWorld {
     const dt = this.dt;
     let maxSub = 0;
     let capped = false;
-    for (const r of this.rods) r.kin.update(dt);
+    const sleep = this.sleepOn;
+    const work = this.work;
+    // A glass that moved wakes, and so do the solids on the bench (it may have come over one).
+    let moved = !sleep;
     for (const c of this.containers) {
       c.kin.update(dt);
+      if (!sleep || !kinAtRest(c.kin)) {
+        moved = true;
+        c.wake();
+      }
+    }
+    for (const r of this.rods) {
+      r.kin.update(dt);
+      if (!kinAtRest(r.kin)) this.wakeNear(r);
+    }
+    for (let ci = 0; ci < this.containers.length; ci++) {
+      const c = this.containers[ci];
+      const st = this.starts[ci];
+      st.volume = c.volume;
+      st.planeOffset = c.planeOffset;
+      st.displaced = c.displaced;
+      if (c.asleep) continue;
       this.measureRods(c);
       c.updatePlane();
       c.driveSurface(this.gravity);
@@ -347,17 +416,31 @@ export class LiquidWorld {
     this.queued.release(this.particles);
     for (const f of this.faucets) this.runFaucet(f, dt);
     this.stepParticles(dt);
-    this.wet.step(dt, this.gravity, this.containers, this.dripSink);
-    if (this.solids.bodies.length) this.solids.step(dt);
+    work.filmSubsteps += this.wet.step(dt, this.gravity, this.containers, this.dripSink);
+    const solids = this.solids.bodies.length > 0;
+    if (solids) work.solidSubsteps += this.solids.step(dt, moved, sleep);
     for (let ci = 0; ci < this.containers.length; ci++) {
       const c = this.containers[ci];
-      if (this.solids.bodies.length) c.stirring.setBar(this.solids.barOmega[ci], this.solids.barA[ci]);
+      if (solids && this.solids.barOmega[ci] !== 0) c.wake();
+      if (c.asleep) continue;
+      work.containerSteps++;
+      if (solids) c.stirring.setBar(this.solids.barOmega[ci], this.solids.barA[ci]);
       c.updatePlane();
-      const boost = c.stirring.step(dt, c.level, this.rodFor(c), c.volume > 0 && !c.mixing.isUniform ? c.mixing.surface : null);
+      const rod = this.rodFor(c);
+      const lattice = c.volume > 0 && !c.mixing.isUniform;
+      const boost = c.stirring.step(dt, c.level, rod, lattice ? c.mixing.surface : null);
+      if (!c.mixing.isUniform) work.latticeSteps++;
       c.mixing.step(dt, boost);
+      const surfaceSlept = c.surface.sleeping;
       c.surface.step(dt);
+      work.waveSubsteps += c.surface.lastSubsteps;
       maxSub = Math.max(maxSub, c.surface.lastSubsteps);
       capped ||= c.surface.lastCapped || c.mixing.surface.lastCapped || c.mixing.surface.lastAdvectCapped;
+      if (!sleep) continue;
+      const inner = this.wet.innerFilms[ci];
+      const still = glassAtRest(c, this.starts[ci], surfaceSlept, rod !== null, !solids || this.solids.stillIn(ci), this.wet.films[ci], inner ? inner.film : null);
+      c.quietSteps = still ? c.quietSteps + 1 : 0;
+      if (c.quietSteps >= SLEEP_AFTER_STEPS) c.asleep = true;
     }
     this.maxSubsteps = Math.max(this.maxSubsteps, maxSub);
     if (capped) this.cappedSteps++;
@@ -365,6 +448,22 @@ export class LiquidWorld {
     this.steps++;
     this.time = this.timeOrigin + (this.steps - this.stepsOrigin) * dt;
     this.timer.record(this.timer.now() - t0);
+  }
+
+  /** Wakes the glasses a moving rod may reach: its axis within a glass's bounding sphere (and a margin). */
+  private wakeNear(r: Rod): void {
+    const p = r.kin.position;
+    r.kin.orientation.rotate(_axis.set(0, 1, 0), _axis);
+    for (const c of this.containers) {
+      if (!c.asleep) continue;
+      const b = c.boundCentre;
+      const t = Math.max(0, Math.min(r.length, (b.x - p.x) * _axis.x + (b.y - p.y) * _axis.y + (b.z - p.z) * _axis.z));
+      const dx = p.x + _axis.x * t - b.x;
+      const dy = p.y + _axis.y * t - b.y;
+      const dz = p.z + _axis.z * t - b.z;
+      const reach = c.boundRadius + r.radius + ROD_WAKE_MARGIN;
+      if (dx * dx + dy * dy + dz * dz < reach * reach) c.wake();
+    }
   }
 
   private readonly rodIn: RodInContainer = { submerged: 0, x: 0, z: 0, radius: 0 };

@@ -195,12 +195,14 @@ export class WetSurfaces {
     }
   }
 
-  /** One step of the films (drips through `sink`), the puddle and the towels. */
-  step(dt: number, g: number, containers: readonly Container[], sink: DripSink): void {
+  /** One step of the films (drips through `sink`), the puddle and the towels; a sleeping glass's films are at rest and skipped. Returns the sub-steps taken. */
+  step(dt: number, g: number, containers: readonly Container[], sink: DripSink): number {
     const o = this.outlet;
     o.sink = sink;
+    let subs = 0;
     for (let ci = 0; ci < containers.length; ci++) {
       const c = containers[ci];
+      if (c.asleep) continue;
       const f = this.films[ci];
       o.c = c;
       o.ci = ci;
@@ -209,17 +211,21 @@ export class WetSurfaces {
       c.orientation.rotate(_l.set(0, 1, 0), _up);
       o.onBench = _up.y > 0.999 && _w.y < ON_BENCH && this.puddle.cellAt(_w.x, _w.z) >= 0;
       f.step(dt, c.up, g, o);
+      subs += f.lastSubsteps;
       const inner = this.innerFilms[ci];
       if (inner) {
         this.innerOutlet.c = c;
         this.innerOutlet.ci = ci;
         inner.step(dt, g, this.innerOutlet);
+        subs += inner.film.lastSubsteps;
       }
     }
     o.c = null;
     this.innerOutlet.c = null;
     this.puddle.step(dt, g);
+    subs += this.puddle.lastSubsteps;
     for (const t of this.towels) t.step(dt, this.puddle, this.sinks);
+    return subs;
   }
 
   private drip(x: number, y: number, z: number, vol: number, amounts: Float64Array, o: number): boolean {

@@ -24,6 +24,11 @@ export const BODY_STATE_LENGTH = 21;
 /** a save from before the deposit was kept (issue 16's surface reactions): read with no deposit */
 export const BODY_STATE_LENGTH_V1 = 20;
 
+/** numbers in a body's rest state (restInto) */
+export const REST_STATE = 18;
+/** the most a still body's pose may move in a step, m (and per quaternion component) */
+export const REST_POSE_TOLERANCE = 1e-14;
+
 export class SolidBody {
   readonly id: string;
   readonly kind: SolidKind;
@@ -57,6 +62,10 @@ export class SolidBody {
   deposit = 0;
   /** its mass at size0, kg (resizeFromMass scales from it) */
   readonly mass0: number;
+  /** still: its last step changed nothing, so it is not stepped until something wakes it (sleep.ts) */
+  asleep = false;
+  /** its state before the last step, to see whether the step changed it (REST_STATE numbers) */
+  readonly restState = new Float64Array(REST_STATE);
   /** unit cells (×size) and contact spheres (×size) */
   readonly cells: Float64Array;
   readonly cellHeight: number;
@@ -115,6 +124,46 @@ export class SolidBody {
       this.size = 0;
     } else this.size = this.size0 * pm.cbrt(this.mass / this.mass0);
     this.resize();
+  }
+
+  /** Writes the state a step may change into out (REST_STATE numbers). */
+  restInto(out: Float64Array): void {
+    const p = this.position;
+    const q = this.orientation;
+    const v = this.velocity;
+    const w = this.angular;
+    out[0] = p.x;
+    out[1] = p.y;
+    out[2] = p.z;
+    out[3] = q.x;
+    out[4] = q.y;
+    out[5] = q.z;
+    out[6] = q.w;
+    out[7] = v.x;
+    out[8] = v.y;
+    out[9] = v.z;
+    out[10] = w.x;
+    out[11] = w.y;
+    out[12] = w.z;
+    out[13] = this.spin;
+    out[14] = this.submerged;
+    out[15] = this.fraction;
+    out[16] = this.mass;
+    out[17] = this.host;
+  }
+
+  /**
+   * Whether the step from `saved` (restInto) left the body still: no velocity, no spin, the same
+   * host, mass and submerged volume to the bit, and its pose moved less than REST_POSE_TOLERANCE
+   * (m, and per quaternion component). A body held at rest by its contacts under a small
+   * righting moment walks its last bits of pose for ever; freezing that walk changes it by less.
+   */
+  stillSince(saved: Float64Array, scratch: Float64Array): boolean {
+    this.restInto(scratch);
+    for (let i = 0; i < 7; i++) if (!(Math.abs(saved[i] - scratch[i]) <= REST_POSE_TOLERANCE)) return false;
+    for (let i = 7; i < REST_STATE; i++) if (!Object.is(saved[i], scratch[i])) return false;
+    for (let i = 7; i < 14; i++) if (scratch[i] !== 0) return false;
+    return true;
   }
 
   toArray(): number[] {

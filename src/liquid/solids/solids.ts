@@ -13,7 +13,7 @@ import * as pm from '../math/portable';
 import { Quat } from '../math/quat';
 import { Vec3 } from '../math/vec3';
 import { rankineVelocity } from '../vortex/rankine';
-import { SolidBody, type SolidSpec } from './body';
+import { REST_STATE, SolidBody, type SolidSpec } from './body';
 import { resolveContacts } from './contact';
 import { ADDED_MASS, newtonCoefficient, stokesCoefficient } from './drag';
 import { dragSize, LIQUID_DENSITY, LIQUID_VISCOSITY, MELT_WATER_DENSITY, MOLAR_MASS, type SolidKind } from './kinds';
@@ -59,6 +59,7 @@ const _w = new Vec3();
 const _q = new Quat();
 const _q2 = new Quat();
 const _uv = new Float64Array(2);
+const _rest = new Float64Array(REST_STATE);
 
 export class SolidSystem {
   readonly bodies: SolidBody[] = [];
@@ -138,6 +139,7 @@ export class SolidSystem {
 
   /** Holds a body in a hand at world pose (p, q): kinematic; each step takes its velocity from the move. */
   hold(b: SolidBody, p: Readonly<Vec3>, q: Readonly<Quat>): void {
+    b.asleep = false;
     this.toWorldFrame(b);
     if (!b.held) {
       b.velocity.set(0, 0, 0);
@@ -151,6 +153,7 @@ export class SolidSystem {
 
   /** Lets go of a held body: it falls with the velocity it was moving at. */
   release(b: SolidBody): void {
+    b.asleep = false;
     b.held = false;
     this.adopt(b);
   }
@@ -158,6 +161,8 @@ export class SolidSystem {
   /** Puts a body just over glass `ci`'s mouth and lets it fall in. */
   dropInto(b: SolidBody, ci: number): void {
     const c = this.containers[ci];
+    b.asleep = false;
+    c.wake();
     this.toWorldFrame(b);
     b.held = false;
     _p.set(0, c.shape.profile.height + 0.015 + 0.5 * b.size, 0);
@@ -169,20 +174,34 @@ export class SolidSystem {
     this.adopt(b);
   }
 
-  /** One world step: every body in SOLID_SUBSTEPS sub-steps, then the displaced volumes. */
-  step(dt: number): void {
+  /**
+   * One world step: every body in SOLID_SUBSTEPS sub-steps, then the displaced volumes. With
+   * `sleep`, a body whose step changed nothing sleeps (sleep.ts) until its glass wakes, a glass
+   * moves (`moved`: it may have come over a body on the bench), its stirrer runs, or a hand, a
+   * drop or a reaction takes it. Returns the sub-steps taken.
+   */
+  step(dt: number, moved = true, sleep = false): number {
     this.fit();
     this.barOmega.fill(0);
     this.barA.fill(0);
     const h = dt / SOLID_SUBSTEPS;
+    let subs = 0;
     for (const b of this.bodies) {
       if (b.held) {
+        b.asleep = false;
         b.velocity.copy(b.position).sub(b.heldFrom).scale(1 / dt);
         clampLength(b.velocity, 3);
         b.heldFrom.copy(b.position);
         continue;
       }
       if (!b.present) continue;
+      if (b.asleep) {
+        const hosted = b.host >= 0;
+        if (sleep && !(hosted ? !this.containers[b.host].asleep || this.stirrerRpm[b.host] !== 0 : moved)) continue;
+        b.asleep = false;
+      }
+      if (sleep) b.restInto(b.restState);
+      subs += SOLID_SUBSTEPS;
       for (let k = 0; k < SOLID_SUBSTEPS; k++) this.stepBody(b, h);
       if (b.kind === 'ice' && b.host >= 0) this.melt(b, dt);
       if (b.kind === 'stir-bar' && b.host >= 0 && Math.abs(b.spin) > 0.1 && b.fraction > 0) {
@@ -192,9 +211,25 @@ export class SolidSystem {
           this.barA[b.host] = 0.5 * b.size;
         }
       }
+      if (sleep) {
+        b.asleep = b.stillSince(b.restState, _rest);
+        if (!b.asleep && b.host >= 0) this.containers[b.host].wake();
+      }
     }
     this.displaced.fill(0);
     for (const b of this.bodies) if (b.present && !b.held && b.host >= 0) this.displaced[b.host] += b.submerged;
+    return subs;
+  }
+
+  /** Whether every body in container ci's cavity sleeps (none moves there). */
+  stillIn(ci: number): boolean {
+    for (const b of this.bodies) if (b.host === ci && b.present && !b.held && !b.asleep) return false;
+    return true;
+  }
+
+  /** Wakes every body (a restored world, sleeping turned off). */
+  wakeAll(): void {
+    for (const b of this.bodies) b.asleep = false;
   }
 
   private stepBody(b: SolidBody, dt: number): void {
@@ -446,6 +481,7 @@ export class SolidSystem {
   private toWorldFrame(b: SolidBody): void {
     if (b.host < 0) return;
     const c = this.containers[b.host];
+    c.wake();
     c.toWorld(b.position, _p);
     b.position.copy(_p);
     _q.multiplyQuats(c.orientation, b.orientation);
@@ -478,6 +514,7 @@ export class SolidSystem {
       c.orientation.unrotate(b.angular, _w);
       b.angular.copy(_w);
       b.host = ci;
+      c.wake();
       return;
     }
   }
@@ -516,6 +553,10 @@ export class SolidSystem {
       if (b.host !== host || b.kind !== kind || !b.present || b.held || !(b.wettedArea > 0)) continue;
       const want = (mol * b.wettedArea) / A;
       const n = Math.min(want, b.mass / M);
+      if (n > 0) {
+        b.asleep = false;
+        this.containers[host].wake();
+      }
       b.mass = n * M >= b.mass ? 0 : b.mass - n * M;
       b.reacted += n;
       b.deposit += n * depositKgPerMol;
@@ -528,6 +569,7 @@ export class SolidSystem {
   /** Restores the bodies' saved states (snapshot.ts has checked ids and lengths); bodies not named keep theirs. */
   restore(saved: readonly { id: string; state: readonly number[] }[]): void {
     this.fit();
+    this.wakeAll();
     for (const s of saved) this.body(s.id)?.fromArray(s.state, this.containers.length);
     this.displaced.fill(0);
     for (const b of this.bodies) if (b.present && !b.held && b.host >= 0) this.displaced[b.host] += b.submerged;
