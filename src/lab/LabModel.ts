@@ -1,70 +1,55 @@
-// The lab as one model (after PhET's model/view split): it owns the LiquidWorld, its
-// chemistry and the primaries table, and the dispensers (dropper bottles, wash bottles, the
-// tap) and the burettes' stopcocks (burette.ts) and the instruments (pH meters,
-// thermometers, pH strips: src/lab/instruments) as model objects. Its inputs — setPose, drop,
-// setSqueezing, setTap, setStopcock, setSuction, setProbe, calibrateMeter, dip, invert, release, reset, restore — are the only writers of the world: the browser's input layer, the script driver
+// The lab as one model, after PhET's model/view split: it owns the LiquidWorld, its chemistry and
+// the primaries table, and orchestrates the kinds of apparatus it is built from (a registry,
+// src/lab/apparatus/registry.ts: dispensers, the tap, burettes, funnels, pipettes, volumetric
+// flasks, instruments, solids, hot plates, gas tubes — each a module that owns its ops, its step,
+// its share of the snapshot and its section of the report). Every input is one op record
+// (apparatus/ops.ts) through one door, apply(): the browser's input layer, the script driver
 // (`meniscus run`, lesson replays, the browser's ?replay), the fuzzers, the action-log replay
-// and snapshot restore all go through them, so the same inputs give the same bits headless and
-// in the browser. One clock: advance(frame dt) runs whole fixed steps through one accumulator
-// with one frame clamp (src/liquid/clock.ts); each step is the driver's inputs, the squirts,
-// the world step, then the chemistry step. A recorder attached with record() sees every input
-// once, in order, and every step. Units: SI inside (m, m³, s); reports in mL, mm, degrees.
+// and snapshot restore all go through it, so the same inputs give the same bits headless and in
+// the browser. The named inputs (setPose, drop, setStopcock, …) are thin wrappers that build an
+// op and apply it. One clock: advance(frame dt) runs whole fixed steps through one accumulator
+// with one frame clamp (src/liquid/clock.ts); each step is the driver's inputs, the kinds'
+// 'before-world' steps, the world's step, the 'after-world' steps, the chemistry's step, the
+// 'after-chemistry' steps, in the registry's order. reset() is restore(the snapshot taken when
+// the bench was built). A recorder attached with record() sees every applied op once, in order,
+// and every step. Units: SI inside (m, m³, s); reports in mL, mm, degrees.
 
 import { FixedStepClock } from '../liquid/clock';
 import { Quat } from '../liquid/math/quat';
 import { Vec3 } from '../liquid/math/vec3';
 import type { LiquidWorld } from '../liquid/world';
-import { type BenchSpec, buildLabBench, type LabBench, WATER_PRIMARY } from './lab-builder';
+import type { Apparatus, ApparatusContext, ApparatusKind, KindLine, OpCodec, OpHandler, StepPhase } from './apparatus/kind';
+import type { Burettes } from './apparatus/burette/index';
+import type { Dispensers } from './apparatus/dispensers/index';
+import type { Funnels } from './apparatus/funnel/index';
+import type { Hotplates } from './apparatus/hotplate/index';
+import type { InstrumentsApparatus } from './apparatus/instruments/index';
+import { isNumbers, type KindOp, type LabOp, type PoseOp, type ReleaseOp, type RestoreOp } from './apparatus/ops';
+import type { Pipettes } from './apparatus/pipette/index';
+import { DEFAULT_KINDS } from './apparatus/registry';
+import type { Tap } from './apparatus/tap/index';
+import type { VolFlasks } from './apparatus/vol-flask/index';
+import type { Burette } from './burette';
+import type { Dropper, WashBottle } from './dispensers';
+import type { Heaters } from './hotplate';
+import type { InstrumentSpec, Instruments } from './instruments/instruments';
+import { PROBE_DEFAULT_HEIGHT } from './instruments/instruments';
+import { type BenchSpec, buildLabBench, WATER_PRIMARY } from './lab-builder';
 import type { LabChemistry } from './lab-chemistry';
 import { type LabSnapshot, restoreLab, snapshotLab } from './lab-snapshot';
-import { type LabReport, labReport } from './report';
-import { DEFAULT_DROP_VOLUME, Dropper, TAP_ID, WASH_SQUIRT_RATE, WashBottle } from './dispensers';
+import type { Pipette, SuctionMode } from './pipette';
 import type { PrimaryTable } from './primaries';
-import { BURETTE_DROP_SPEED, BURETTE_TIP_BELOW, Burette } from './burette';
-import { funnelHead, funnelSeat, isFunnel } from './funnel';
-import { orificeOutflow } from '../liquid/volumetric/delivery';
-import { FUNNEL_STEM_BORE } from '../liquid/volumetric/glassware';
-import { PIPETTE_DRAW_RATE, Pipette, pipetteOutflow, SUCTION_MODES, type SuctionMode } from './pipette';
-import { type InstrumentSpec, Instruments, PROBE_DEFAULT_HEIGHT } from './instruments/instruments';
-import { hasStopper, INVERSION_MIX } from './vol-flask';
-import { type BenchPlate, type BenchSolid, Stirrers } from './solids-lab';
-import { RHO_CP } from './heat';
-import { LATENT_HEAT } from '../liquid/solids/melt';
-import { MELT_WATER_DENSITY } from '../liquid/solids/kinds';
-import { Heaters } from './hotplate';
-import { ROOM_TEMPERATURE_C } from './heat';
+import { type LabReport, labReport } from './report';
+import type { BenchPlate, BenchSolid, Stirrers } from './solids-lab';
 
-/** What a recorder is told: every input as the model applies it, and every fixed step. */
+export type { LabOp, KindOp } from './apparatus/ops';
+
+/**
+ * What a recorder is told: every op the model applied, in order (not the ones it rejected or that
+ * changed nothing), and every fixed step. The op is the caller's: a recorder copies what it keeps.
+ */
 export interface LabRecorder {
-  pose(id: string, position: Readonly<Vec3>, orientation: Readonly<Quat>): void;
-  drop(dropper: string): void;
-  squeeze(id: string, on: boolean): void;
-  tap(on: boolean, flow: number | undefined): void;
-  /** a burette's stopcock turned to `open` (0..1) */
-  stopcock(burette: string, open: number): void;
-  /** a pipette's filler set to a mode */
-  suction(pipette: string, mode: SuctionMode): void;
-  /** a meter's or thermometer's probe put into a glass at (x, h) m, or into its holder (null) */
-  probe?(instrument: string, container: string | null, x: number, h: number): void;
-  /** a pH meter calibrated against a buffer of pH `buffer` */
-  calibrate?(meter: string, buffer: number): void;
-  /** a pH strip dipped into a glass */
-  dip?(strips: string, container: string): void;
-  /** a stoppered volumetric flask inverted once */
-  invert?(container: string): void;
-  /** a solid body dropped into a glass */
-  dropSolid?(solid: string, container: string): void;
-  /** a held solid body let go */
-  releaseSolid?(solid: string): void;
-  /** a hot plate's stirrer set to rpm */
-  stirrer?(plate: string, rpm: number): void;
-  /** a hot plate's heater set to set_C °C, or off (null) */
-  hotplate?(plate: string, set_C: number | null): void;
-  /** a delivery tube leads the gas `from` releases into `into` (null: the tube taken out) */
-  gasTube?(from: string, into: string | null): void;
-  release(position: Readonly<Vec3>, velocity: Readonly<Vec3>, volume: number, conc: ArrayLike<number>): void;
-  reset(): void;
-  restore(snapshot: LabSnapshot): void;
+  input(op: LabOp | KindOp): void;
   /** after each fixed step */
   step(): void;
 }
@@ -89,9 +74,13 @@ export interface LabModelSpec extends BenchSpec {
   plates?: readonly BenchPlate[];
 }
 
-const _p = new Vec3();
-const _v = new Vec3();
-const _s = new Vec3();
+export interface LabModelOptions {
+  /** the registry lines the bench is built from (default DEFAULT_KINDS; a bench with a kind of its own passes [...DEFAULT_KINDS, [mine, phases]]) */
+  kinds?: readonly KindLine[];
+}
+
+/** when the bench was built: the initial snapshot's label (never shown) */
+const BUILT_AT = new Date(0);
 
 export class LabModel {
   readonly bench: string;
@@ -100,77 +89,84 @@ export class LabModel {
   readonly primaries: PrimaryTable;
   /** primary index per container id, dropper id and WATER_PRIMARY (−1: none) */
   readonly primaryOf: ReadonlyMap<string, number>;
-  readonly droppers = new Map<string, Dropper>();
-  readonly washBottles = new Map<string, WashBottle>();
-  /** the funnels' container ids: each runs out through its stem every step (funnel.ts) */
-  readonly funnels: string[] = [];
-  /** the burettes' stopcocks, by the burette's container id */
-  readonly burettes = new Map<string, Burette>();
-  /** the volumetric pipettes and their fillers, by the pipette's container id */
-  readonly pipettes = new Map<string, Pipette>();
-  /** inversions of each stoppered flask since the start or the last reset (the view draws each one, src/view/inversionView.ts) */
-  readonly inversions = new Map<string, number>();
-  /** the pH meters, thermometers and pH strips */
-  readonly instruments: Instruments;
   /** tracer concentrations of tap water, per m³ */
   readonly tapWater: Float64Array;
-  /** the hot plates' magnetic stirrers */
-  readonly stirrers: Stirrers;
-  /** the hot plates' heaters (hotplate.ts) */
-  readonly heaters: Heaters;
+  /** the kinds' parts of this bench, in registry order */
+  private readonly parts = new Map<string, Apparatus>();
+  private readonly handlers = new Map<string, OpHandler>();
+  private readonly codecsByOp = new Map<string, OpCodec>();
+  private readonly codecsByCode = new Map<number, OpCodec>();
+  private readonly posers: Apparatus[] = [];
+  private readonly phases: Record<StepPhase, (() => void)[]> = { 'before-world': [], 'after-world': [], 'after-chemistry': [] };
   private readonly clock: FixedStepClock;
   private readonly initial: LabSnapshot;
-  /** the delivery tubes the bench starts with (containers' gasTo) */
-  private readonly tubes: readonly (readonly [string, string])[];
-  private readonly restPoses = new Map<string, [Vec3, Quat]>();
   private recorder: LabRecorder | null = null;
   private driver: LabDriver | null = null;
   private readonly dropListeners: DropListener[] = [];
   private readonly stepListeners: (() => void)[] = [];
   private readonly stepFn = () => this.step();
+  /** the pose op the setPose wrapper fills (the hot input: every held object, every step) */
+  private readonly poseOp: PoseOp = { op: 'pose', id: '', position: [0, 0, 0], orientation: [0, 0, 0, 1] };
 
-  constructor(spec: LabModelSpec) {
-    const b: LabBench = buildLabBench(spec);
+  constructor(spec: LabModelSpec, opts: LabModelOptions = {}) {
+    const b = buildLabBench(spec);
     this.bench = spec.bench;
     this.world = b.world;
     this.chemistry = b.chemistry;
     this.primaries = b.primaries;
     this.primaryOf = b.primaryOf;
     this.tapWater = b.concOf.get(WATER_PRIMARY)!;
-    for (const d of spec.droppers) {
-      const dropper = new Dropper(d.id, b.concOf.get(d.id)!, d.dropVolume ?? DEFAULT_DROP_VOLUME);
-      if (d.position) dropper.setPose(d.position, d.orientation ?? new Quat());
-      this.droppers.set(d.id, dropper);
-      this.restPoses.set(d.id, [dropper.position.clone(), dropper.orientation.clone()]);
-    }
-    for (const w of spec.washBottles ?? []) {
-      const bottle = new WashBottle(w.id, this.tapWater);
-      bottle.setPose(w.position, w.orientation ?? new Quat());
-      this.washBottles.set(w.id, bottle);
-      this.restPoses.set(w.id, [bottle.position.clone(), bottle.orientation.clone()]);
-    }
-    for (const c of this.world.containers) {
-      if (c.shape.stopcock) this.burettes.set(c.id, new Burette(c.id));
-      if (isFunnel(c.shape)) this.funnels.push(c.id);
-      const sc = c.shape.scale;
-      if (c.shape.kind === 'pipette' && sc?.direction === 'mark') this.pipettes.set(c.id, new Pipette(c.id, sc.zero, sc.zero - sc.range));
-    }
-    this.instruments = new Instruments(spec.instruments ?? [], this.world, this.primaries);
-    this.tubes = spec.containers.filter((c) => c.gasTo).map((c) => [c.id, c.gasTo!] as const);
-    for (const [from, into] of this.tubes) this.chemistry.setTube(from, into);
-    this.instruments.temperatureOf = (id) => this.chemistry.container(id).heat?.temperature_C ?? ROOM_TEMPERATURE_C;
-    // the solids: ice melts into the bench's water, at 0 °C and less the latent heat
-    // it took from the liquid (the heat channel, heat.ts), so the glass cools by the tracers alone
-    const melt = this.world.solids.meltConc;
-    melt.set(this.tapWater);
-    if (b.heat) melt[b.heat.index] += RHO_CP * (0 - ROOM_TEMPERATURE_C) - LATENT_HEAT * MELT_WATER_DENSITY;
-    const heatOf = this.world.containers.map((c) => this.chemistry.containers.find((cc) => cc.container === c)?.heat ?? null);
-    this.world.solids.heat = { temperature: (i) => heatOf[i]?.temperature_C ?? ROOM_TEMPERATURE_C };
-    for (const s of spec.solids ?? []) this.world.addSolid({ id: s.id, kind: s.kind, size: s.size, position: s.position, orientation: s.orientation });
-    this.stirrers = new Stirrers(spec.plates ?? []);
-    this.heaters = new Heaters(spec.plates ?? [], this.world.dt);
+    this.handlers.set('pose', (o: PoseOp) => this.applyPose(o));
+    this.handlers.set('release', (o: ReleaseOp) => this.applyRelease(o));
+    this.handlers.set('reset', () => this.applySnapshot(this.initial));
+    this.handlers.set('restore', (o: RestoreOp) => this.applySnapshot(o.snapshot));
+    const ctx: ApparatusContext = {
+      spec,
+      bench: b,
+      world: this.world,
+      chemistry: this.chemistry,
+      tapWater: this.tapWater,
+      dropped: (dropper, mL) => {
+        for (const l of this.dropListeners) l(this.world.time, dropper, mL);
+      },
+    };
+    for (const [kind, steps = []] of opts.kinds ?? DEFAULT_KINDS) this.addKind(kind, steps, ctx);
     this.clock = new FixedStepClock(this.world.dt);
-    this.initial = snapshotLab(this.world, this.bench);
+    this.initial = this.snapshot(BUILT_AT);
+  }
+
+  private addKind(kind: ApparatusKind, steps: readonly StepPhase[], ctx: ApparatusContext): void {
+    if (this.parts.has(kind.name)) throw new Error(`apparatus kind ${kind.name} is listed twice`);
+    const part = kind.create(ctx);
+    this.parts.set(kind.name, part);
+    for (const [op, h] of Object.entries(part.ops ?? {})) {
+      if (this.handlers.has(op)) throw new Error(`apparatus kind ${kind.name}: op ${op} is taken`);
+      this.handlers.set(op, h);
+    }
+    for (const c of kind.codecs ?? []) {
+      if (this.codecsByCode.has(c.code) || c.code <= 1 || c.code === 5 || c.code === 6) throw new Error(`apparatus kind ${kind.name}: log code ${c.code} is taken`);
+      this.codecsByOp.set(c.op, c);
+      this.codecsByCode.set(c.code, c);
+    }
+    for (const phase of Object.keys(part.steps ?? {}) as StepPhase[]) if (!steps.includes(phase)) throw new Error(`apparatus kind ${kind.name} steps ${phase}, but its registry line does not list it`);
+    for (const phase of steps) {
+      const f = part.steps?.[phase];
+      if (!f) throw new Error(`apparatus kind ${kind.name} has no ${phase} step`);
+      this.phases[phase].push(f);
+    }
+    if (part.pose) this.posers.push(part);
+  }
+
+  /** A kind's part of this bench, by the kind's name (its registry line); throws for a kind the bench is not built with. */
+  apparatus<A extends Apparatus>(name: string): A {
+    const p = this.parts.get(name);
+    if (!p) throw new Error(`no apparatus kind ${name} on this bench`);
+    return p as A;
+  }
+
+  /** How an op is written to the action log (by op name) or read from it (by its record's code). */
+  codec(op: string | number): OpCodec | undefined {
+    return typeof op === 'number' ? this.codecsByCode.get(op) : this.codecsByOp.get(op);
   }
 
   get time(): number {
@@ -185,73 +181,87 @@ export class LabModel {
     return this.world.dt;
   }
 
-  // ——— inputs: the only writers of the world ———
+  // ——— the one door: every input ———
 
-  /** Poses a container, rod, dropper or wash bottle (model coordinates). Returns false for an unknown id or a non-finite pose. */
-  setPose(id: string, position: Readonly<Vec3>, orientation: Readonly<Quat>): boolean {
-    if (!position.isFinite() || !Number.isFinite(orientation.x + orientation.y + orientation.z + orientation.w)) return false;
-    const dispenser = this.droppers.get(id) ?? this.washBottles.get(id);
-    const solid = dispenser ? undefined : this.world.solids.body(id);
-    if (dispenser) dispenser.setPose(position, orientation);
-    else if (solid) this.world.solids.hold(solid, position, orientation);
-    else if (this.world.hasObject(id)) this.world.setPose(id, position, orientation);
-    else return false;
-    this.recorder?.pose(id, position, orientation);
+  /**
+   * Validates and applies one input. Returns false for an unknown op or id or a bad argument
+   * (nothing changes), true when it was applied or changed nothing (a squeezed bottle squeezed).
+   * Throws SnapshotError for a restore that does not fit this bench.
+   */
+  apply(op: LabOp | KindOp): boolean {
+    const h = typeof op?.op === 'string' ? this.handlers.get(op.op) : undefined;
+    if (!h) return false;
+    const r = h(op);
+    if (r === true) this.recorder?.input(op);
+    return r !== false;
+  }
+
+  private applyPose(o: PoseOp): boolean {
+    if (typeof o.id !== 'string' || !isNumbers(o.position, 3) || !isNumbers(o.orientation, 4)) return false;
+    const [x, y, z] = o.position;
+    const [qx, qy, qz, qw] = o.orientation;
+    const p = _p.set(x, y, z);
+    if (!p.isFinite() || !Number.isFinite(qx + qy + qz + qw)) return false;
+    const q = _q.set(qx, qy, qz, qw);
+    for (const part of this.posers) if (part.pose!(o.id, p, q)) return true;
+    if (!this.world.hasObject(o.id)) return false;
+    this.world.setPose(o.id, p, q);
     return true;
   }
 
-  /** One drop from a dropper, released at its tip. Returns false for an unknown dropper. */
-  drop(dropperId: string): boolean {
-    const d = this.droppers.get(dropperId);
-    if (!d) return false;
-    this.recorder?.drop(dropperId);
-    this.world.emit(d.dropPoint(_p), d.dropVelocity(_v), d.dropVolume, d.conc);
-    for (const l of this.dropListeners) l(this.world.time, dropperId, d.dropVolume * 1e6);
+  private applyRelease(o: ReleaseOp): boolean {
+    if (!isNumbers(o.position, 3) || !isNumbers(o.velocity, 3) || typeof o.volume !== 'number' || !Array.isArray(o.conc)) return false;
+    this.world.emit(_p.set(o.position[0], o.position[1], o.position[2]), _v.set(o.velocity[0], o.velocity[1], o.velocity[2]), o.volume, o.conc);
     return true;
+  }
+
+  /** Restores the world and every kind's share; throws SnapshotError naming the field when it does not fit this bench. */
+  private applySnapshot(raw: unknown): true {
+    restoreLab(this.world, this.chemistry, this.bench, raw);
+    for (const part of this.parts.values()) part.restore?.(raw as LabSnapshot);
+    this.clock.reset();
+    return true;
+  }
+
+  // ——— the named inputs: each builds one op and applies it ———
+
+  /** Poses a container, rod, dropper, wash bottle or solid (model coordinates). Returns false for an unknown id or a non-finite pose. */
+  setPose(id: string, position: Readonly<Vec3>, orientation: Readonly<Quat>): boolean {
+    const o = this.poseOp;
+    o.id = id;
+    o.position[0] = position.x;
+    o.position[1] = position.y;
+    o.position[2] = position.z;
+    o.orientation[0] = orientation.x;
+    o.orientation[1] = orientation.y;
+    o.orientation[2] = orientation.z;
+    o.orientation[3] = orientation.w;
+    return this.apply(o);
+  }
+
+  /** One drop from a dropper, released at its tip. Returns false for an unknown dropper. */
+  drop(dropper: string): boolean {
+    return this.apply({ op: 'drop', dropper });
   }
 
   /** Squeezes (or lets go of) a wash bottle: it squirts at WASH_SQUIRT_RATE every step while squeezed. */
   setSqueezing(id: string, on: boolean): boolean {
-    const w = this.washBottles.get(id);
-    if (!w || w.squeezing === on) return !!w;
-    w.squeezing = on;
-    this.recorder?.squeeze(id, on);
-    return true;
+    return this.apply({ op: 'squeeze', id, on });
   }
 
   /** Turns the tap on or off; `flow` (m³/s) changes its rate. */
   setTap(on: boolean, flow?: number): void {
-    if (flow !== undefined && !(Number.isFinite(flow) && flow >= 0)) return;
-    this.recorder?.tap(on, flow);
-    this.world.setFaucet(TAP_ID, on, flow);
-  }
-
-  /**
-   * Where a funnel set down at (x, z) stands (funnel.ts): in the mouth of the narrow glass under
-   * it, written to `out`; null for anything else, or with no such glass under it.
-   */
-  seatOf(id: string, x: number, z: number, out: Vec3): Vec3 | null {
-    if (!this.funnels.includes(id)) return null;
-    return funnelSeat(this.world.container(id).shape, this.world.containers, x, z, out);
+    this.apply({ op: 'tap', on, flow: flow ?? null });
   }
 
   /** Turns a burette's stopcock to `open` (0 closed … 1 fully open; clamped). Returns false for a glass without a stopcock or a non-finite opening. */
-  setStopcock(id: string, open: number): boolean {
-    const b = this.burettes.get(id);
-    if (!b || !Number.isFinite(open)) return false;
-    const o = Math.max(0, Math.min(1, open));
-    this.recorder?.stopcock(id, o);
-    b.open = o;
-    return true;
+  setStopcock(burette: string, open: number): boolean {
+    return this.apply({ op: 'stopcock', burette, open });
   }
 
   /** Sets a pipette's filler: 'draw', 'to-mark' (draws and stops at the mark), 'hold' or 'release' (free delivery to the tip's residue). False for a glass that is no volumetric pipette or an unknown mode. */
-  setSuction(id: string, mode: SuctionMode): boolean {
-    const p = this.pipettes.get(id);
-    if (!p || !SUCTION_MODES.includes(mode)) return false;
-    this.recorder?.suction(id, mode);
-    p.mode = mode;
-    return true;
+  setSuction(pipette: string, mode: SuctionMode): boolean {
+    return this.apply({ op: 'suction', pipette, mode });
   }
 
   /**
@@ -259,155 +269,131 @@ export class LabModel {
    * axis (along the interior plane) and height `h` above the inside bottom (m; clamped into the
    * glass), or back into its holder (null). False for an unknown instrument or glass, or a non-finite tip.
    */
-  setProbe(id: string, container: string | null, x = 0, h = PROBE_DEFAULT_HEIGHT): boolean {
-    if (!this.instruments.probe(id, container, x, h)) return false;
-    this.recorder?.probe?.(id, container, x, h);
-    return true;
+  setProbe(instrument: string, container: string | null, x = 0, h = PROBE_DEFAULT_HEIGHT): boolean {
+    return this.apply({ op: 'probe', instrument, container, x, h });
   }
 
   /** Calibrates a pH meter against a buffer of pH `buffer` (its probe in that buffer, settled). False for an unknown meter, a pH outside 0..14, or a second buffer too close to the first. */
-  calibrateMeter(id: string, buffer: number): boolean {
-    const m = this.instruments.meters.get(id);
-    if (!m || !(Number.isFinite(buffer) && buffer >= 0 && buffer <= 14)) return false;
-    if (!m.calibrate(buffer)) return false;
-    this.recorder?.calibrate?.(id, buffer);
-    return true;
+  calibrateMeter(meter: string, buffer: number): boolean {
+    return this.apply({ op: 'calibrate', meter, buffer });
   }
 
-  /** Dips a fresh pH strip from pad `id` into glass `container`. False for an unknown pad or glass, or an empty one. */
-  dip(id: string, container: string): boolean {
-    if (!this.instruments.dip(id, container)) return false;
-    this.recorder?.dip?.(id, container);
-    return true;
+  /** Dips a fresh pH strip from pad `strips` into glass `container`. False for an unknown pad or glass, or an empty one. */
+  dip(strips: string, container: string): boolean {
+    return this.apply({ op: 'dip', strips, container });
   }
 
   /** Inverts a stoppered volumetric flask once: its contents mix (vol-flask.ts). False for a glass without a stopper or an empty one. */
-  invert(id: string): boolean {
-    if (!this.world.hasContainer(id)) return false;
-    const c = this.world.container(id);
-    if (!hasStopper(c.shape) || !(c.volume > 0)) return false;
-    this.recorder?.invert?.(id);
-    c.mixing.blend(INVERSION_MIX);
-    this.inversions.set(id, (this.inversions.get(id) ?? 0) + 1);
-    return true;
+  invert(container: string): boolean {
+    return this.apply({ op: 'invert', container });
   }
 
   /**
    * Puts a delivery tube from glass `from` (closed by a bung that carries the tube) into the liquid
    * of `into`: the gas `from` releases — what it released so far and from now on — dissolves there
-   * (lab-chemistry.ts); into null takes the tube out. False for an unknown glass, a tube
-   * into itself, or a run in which no liquid can release a gas.
+   * (lab-chemistry.ts); into null takes the tube out. False for an unknown glass, a tube into
+   * itself, or a run in which no liquid can release a gas.
    */
   setGasTube(from: string, into: string | null): boolean {
-    if (!this.chemistry.setTube(from, into)) return false;
-    this.recorder?.gasTube?.(from, into);
-    return true;
+    return this.apply({ op: 'gas-tube', from, into });
   }
 
   /** Drops a solid body into a glass: it is let go just over the glass's mouth. False for an unknown solid or glass, or a melted one. */
   dropSolid(solid: string, into: string): boolean {
-    const b = this.world.solids.body(solid);
-    if (!b || !b.present || !this.world.hasContainer(into)) return false;
-    this.recorder?.dropSolid?.(solid, into);
-    this.world.solids.dropInto(b, this.world.containers.indexOf(this.world.container(into)));
-    return true;
+    return this.apply({ op: 'drop-solid', solid, into });
   }
 
   /** Lets go of a held solid body (posed by setPose): it falls with the speed it moved at. */
   releaseSolid(solid: string): boolean {
-    const b = this.world.solids.body(solid);
-    if (!b) return false;
-    this.recorder?.releaseSolid?.(solid);
-    this.world.solids.release(b);
-    return true;
+    return this.apply({ op: 'release-solid', solid });
   }
 
   /** Sets a hot plate's magnetic stirrer, rpm (0 off; clamped to STIRRER_MAX_RPM). False for an unknown plate or a non-finite speed. */
   setStirrer(plate: string, rpm: number): boolean {
-    if (!this.stirrers.plates.has(plate) || !Number.isFinite(rpm)) return false;
-    this.recorder?.stirrer?.(plate, rpm);
-    return this.stirrers.set(plate, rpm);
+    return this.apply({ op: 'stirrer', plate, rpm });
   }
 
   /** Switches a hot plate's heater to `set_C` °C (clamped to PLATE_SET_RANGE_C) or off (null). False for an unknown plate or a non-finite setting. */
   setHotplate(plate: string, set_C: number | null): boolean {
-    if (!this.heaters.plates.has(plate) || (set_C !== null && !Number.isFinite(set_C))) return false;
-    this.recorder?.hotplate?.(plate, set_C);
-    return this.heaters.set(plate, set_C);
-  }
-
-  get tapOn(): boolean {
-    return this.world.faucetStates().some((f) => f.id === TAP_ID && f.on);
+    return this.apply({ op: 'hotplate', plate, set_C });
   }
 
   /** Releases liquid at a point (the raw input of version-1 action logs; the lab's own tools use drop and setSqueezing). */
   release(position: Readonly<Vec3>, velocity: Readonly<Vec3>, volume: number, conc: ArrayLike<number>): void {
-    this.recorder?.release(position, velocity, volume, conc);
-    this.world.emit(position, velocity, volume, conc);
+    this.apply({ op: 'release', position: [position.x, position.y, position.z], velocity: [velocity.x, velocity.y, velocity.z], volume, conc: Array.from(conc) });
   }
 
-  /** The whole bench back to how it was built: liquid, poses, dispensers, the tap. */
+  /** The whole bench back to how it was built: restore(the snapshot taken when it was built). */
   reset(): void {
-    this.recorder?.reset();
-    this.inversions.clear();
-    this.applySnapshot(this.initial);
-    for (const cc of this.chemistry.containers) cc.kinetics?.reset();
-    for (const c of this.world.containers) this.chemistry.setTube(c.id, this.tubes.find(([from]) => from === c.id)?.[1] ?? null);
-    for (const b of this.burettes.values()) {
-      b.open = 0;
-      b.pendant = 0;
-      b.drops = 0;
-    }
-    for (const p of this.pipettes.values()) p.mode = 'hold';
-    this.instruments.reset();
-    this.stirrers.reset();
-    this.heaters.reset();
-    for (const [id, [p, q]] of this.restPoses) (this.droppers.get(id) ?? this.washBottles.get(id))?.setPose(p, q);
+    this.apply({ op: 'reset' });
   }
 
   /** Restores a saved lab (throws SnapshotError naming the field when it does not fit this bench). */
   restore(raw: unknown): void {
-    this.applySnapshot(raw);
-    this.recorder?.restore(raw as LabSnapshot);
-  }
-
-  private applySnapshot(raw: unknown): void {
-    restoreLab(this.world, this.chemistry, this.bench, raw);
-    for (const w of this.washBottles.values()) w.squeezing = false;
-    for (const p of this.pipettes.values()) p.mode = 'hold';
-    const saved = (raw as LabSnapshot).stopcocks;
-    for (const b of this.burettes.values()) {
-      const st = saved?.[b.id];
-      const ok = (x: unknown): x is number => typeof x === 'number' && Number.isFinite(x) && x >= 0;
-      b.open = st && ok(st.open) ? Math.min(1, st.open) : 0;
-      b.pendant = st && ok(st.pendant) ? Math.min(st.pendant, this.world.container(b.id).volume) : 0;
-      b.drops = st && ok(st.drops) ? Math.floor(st.drops) : 0;
-    }
-    this.instruments.restore((raw as LabSnapshot).instruments);
-    this.stirrers.restore((raw as LabSnapshot).stirrers);
-    this.heaters.restore((raw as LabSnapshot).hotplates);
-    const gas = (raw as LabSnapshot).gas;
-    for (const cc of this.chemistry.containers) cc.kinetics?.restore(gas && typeof gas === 'object' ? gas[cc.container.id] : undefined);
-    this.clock.reset();
+    this.apply({ op: 'restore', snapshot: raw as LabSnapshot });
   }
 
   snapshot(now = new Date()): LabSnapshot {
     const snap = snapshotLab(this.world, this.bench, now);
-    if (this.burettes.size) {
-      snap.stopcocks = Object.create(null) as NonNullable<LabSnapshot['stopcocks']>;
-      for (const b of this.burettes.values()) snap.stopcocks[b.id] = { open: b.open, pendant: b.pendant, drops: b.drops };
-    }
-    const inst = this.instruments.snapshot();
-    if (inst) snap.instruments = inst;
-    const stir = this.stirrers.snapshot();
-    if (stir) snap.stirrers = stir;
-    const heat = this.heaters.snapshot();
-    if (heat) snap.hotplates = heat;
-    if (this.chemistry.rates?.gases.length) {
-      snap.gas = Object.create(null) as NonNullable<LabSnapshot['gas']>;
-      for (const cc of this.chemistry.containers) if (cc.kinetics) snap.gas[cc.container.id] = cc.kinetics.snapshot();
-    }
+    for (const part of this.parts.values()) part.snapshot?.(snap);
     return snap;
+  }
+
+  // ——— the default kinds, by their old names ———
+
+  get droppers(): ReadonlyMap<string, Dropper> {
+    return this.apparatus<Dispensers>('dispensers').droppers;
+  }
+
+  get washBottles(): ReadonlyMap<string, WashBottle> {
+    return this.apparatus<Dispensers>('dispensers').washBottles;
+  }
+
+  /** the funnels' container ids: each runs out through its stem every step (funnel.ts) */
+  get funnels(): readonly string[] {
+    return this.apparatus<Funnels>('funnels').funnels;
+  }
+
+  /** the burettes' stopcocks, by the burette's container id */
+  get burettes(): ReadonlyMap<string, Burette> {
+    return this.apparatus<Burettes>('burettes').burettes;
+  }
+
+  /** the volumetric pipettes and their fillers, by the pipette's container id */
+  get pipettes(): ReadonlyMap<string, Pipette> {
+    return this.apparatus<Pipettes>('pipettes').pipettes;
+  }
+
+  /** inversions of each stoppered flask since the start or the last reset (the view draws each one, src/view/inversionView.ts) */
+  get inversions(): ReadonlyMap<string, number> {
+    return this.apparatus<VolFlasks>('vol-flasks').inversions;
+  }
+
+  /** the pH meters, thermometers and pH strips */
+  get instruments(): Instruments {
+    return this.apparatus<InstrumentsApparatus>('instruments').instruments;
+  }
+
+  /** the hot plates' magnetic stirrers */
+  get stirrers(): Stirrers {
+    return this.apparatus<Hotplates>('hotplates').stirrers;
+  }
+
+  /** the hot plates' heaters */
+  get heaters(): Heaters {
+    return this.apparatus<Hotplates>('hotplates').heaters;
+  }
+
+  get tapOn(): boolean {
+    return this.apparatus<Tap>('tap').on;
+  }
+
+  /**
+   * Where a funnel set down at (x, z) stands (funnel.ts): in the mouth of the narrow glass under
+   * it, written to `out`; null for anything else, or with no such glass under it.
+   */
+  seatOf(id: string, x: number, z: number, out: Vec3): Vec3 | null {
+    return this.apparatus<Funnels>('funnels').seatOf(id, x, z, out);
   }
 
   // ——— the clock ———
@@ -423,78 +409,21 @@ export class LabModel {
     for (let i = 0; i < n; i++) this.step();
   }
 
-  /** One fixed step: the driver's inputs, squirts, the world, the chemistry; then the recorder and the step listeners. */
+  /** One fixed step: the driver's inputs, the kinds' steps around the world's and the chemistry's (registry.ts); then the recorder and the step listeners. */
   step(): void {
     const drv = this.driver;
     if (drv) {
       drv.beforeStep(this);
       if (drv.finished) this.driver = null;
     }
-    const dt = this.world.dt;
-    for (const w of this.washBottles.values()) if (w.squeezing) this.world.emit(w.nozzle(_p), w.squirtVelocity(_v), WASH_SQUIRT_RATE * dt, w.conc);
-    for (const b of this.burettes.values()) if (b.open > 0) this.runBurette(b, dt);
-    for (const id of this.funnels) this.runFunnel(id, dt);
-    for (const p of this.pipettes.values()) if (p.mode !== 'hold') this.runPipette(p, dt);
-    if (this.world.solids.bodies.length) this.stirrers.apply(this.world);
+    const ph = this.phases;
+    for (const f of ph['before-world']) f();
     this.world.step();
-    this.heaters.step(this.chemistry);
-    this.chemistry.step(dt);
-    this.instruments.step();
+    for (const f of ph['after-world']) f();
+    this.chemistry.step(this.world.dt);
+    for (const f of ph['after-chemistry']) f();
     this.recorder?.step();
     for (const l of this.stepListeners) l();
-  }
-
-  /** A burette's step: the orifice law on the head above the tip; drops or a stream from the tip (burette.ts). */
-  private runBurette(b: Burette, dt: number): void {
-    const c = this.world.container(b.id);
-    const tip = c.toWorld(_s.set(0, -BURETTE_TIP_BELOW, 0), _p);
-    const surface = c.toWorld(_s.set(0, c.level, 0), _v);
-    const h = c.volume > 0 ? surface.y - tip.y : 0;
-    const out = b.advance(h, dt, c.volume, this.world.gravity);
-    if (!(out > 0)) return;
-    const speed = b.dripping ? BURETTE_DROP_SPEED : Math.min(1, 0.97 * Math.sqrt(2 * this.world.gravity * Math.max(0, h)));
-    b.left(this.world.dispense(b.id, out, tip, _v.set(0, -speed, 0)));
-  }
-
-  /** A funnel's step: what its stem lets through under the head of its liquid, a stream from the stem's end (funnel.ts). */
-  private runFunnel(id: string, dt: number): void {
-    const c = this.world.container(id);
-    if (!(c.volume > 0)) return;
-    const tip = c.toWorld(_s.set(0, 0, 0), _p);
-    const surface = c.toWorld(_s.set(0, c.level, 0), _v).y;
-    const h = funnelHead(c, this.world.containers, tip, surface);
-    const out = Math.min(c.volume, orificeOutflow(FUNNEL_STEM_BORE, h, this.world.gravity) * dt);
-    if (!(out > 1e-15)) return;
-    const speed = Math.min(1.5, 0.97 * Math.sqrt(2 * this.world.gravity * h));
-    c.toWorld(_s.set(0, -0.002, 0), _p);
-    this.world.dispense(id, out, _p, _v.set(0, -speed, 0));
-  }
-
-  /** A pipette's step: its filler draws from the glass the tip is in, or it delivers freely through the tip (pipette.ts). */
-  private runPipette(p: Pipette, dt: number): void {
-    const c = this.world.container(p.id);
-    const tip = c.toWorld(_s.set(0, 0, 0), _p);
-    if (p.mode === 'release') {
-      const out = Math.min(c.volume - p.residue, pipetteOutflow(c.level * c.up.y, this.world.gravity) * dt);
-      if (out > 1e-15) this.world.dispense(p.id, out, tip.add(_s.set(0, -0.003, 0)), _v.set(0, -0.2, 0));
-      return;
-    }
-    let want = PIPETTE_DRAW_RATE * dt;
-    if (p.mode === 'to-mark') {
-      want = Math.min(want, p.markVolume - c.volume);
-      if (!(want > 1e-15)) {
-        p.mode = 'hold';
-        return;
-      }
-    }
-    for (const src of this.world.containers) {
-      if (src === c || src.volume <= 0) continue;
-      const l = src.toLocal(tip, _v);
-      if (l.y > 0 && l.y < src.planeOffset / Math.max(0.2, src.up.y) && l.x * l.x + l.z * l.z < src.shape.profile.radiusAt(l.y) ** 2) {
-        this.world.transfer(src.id, p.id, want);
-        return;
-      }
-    }
   }
 
   // ——— observers ———
@@ -525,21 +454,11 @@ export class LabModel {
 
   /** The pose of any object the model holds, into `position` and `orientation`; false for an unknown id. */
   poseOf(id: string, position: Vec3, orientation: Quat): boolean {
-    const d = this.droppers.get(id) ?? this.washBottles.get(id);
-    if (d) {
-      position.copy(d.position);
-      orientation.copy(d.orientation);
-      return true;
-    }
+    for (const part of this.parts.values()) if (part.poseOf?.(id, position, orientation)) return true;
     if (this.world.hasContainer(id)) {
       const c = this.world.container(id);
       position.copy(c.position);
       orientation.copy(c.orientation);
-      return true;
-    }
-    const solid = this.world.solids.body(id);
-    if (solid) {
-      this.world.solids.worldPose(solid, position, orientation);
       return true;
     }
     const towel = this.world.wet.towel(id);
@@ -557,8 +476,14 @@ export class LabModel {
     return false;
   }
 
-  /** The typed report: liquid, vortex, colour mass and chemistry per container, totals, diagnostics. */
+  /** The typed report: liquid, vortex, colour mass and chemistry per container, totals, diagnostics, and each kind's sections. */
   report(): LabReport {
-    return labReport(this.world, this.chemistry, this.instruments, this.heaters);
+    const r = labReport(this.world, this.chemistry) as LabReport & Record<string, unknown>;
+    for (const part of this.parts.values()) if (part.report) Object.assign(r, part.report());
+    return r;
   }
 }
+
+const _p = new Vec3();
+const _v = new Vec3();
+const _q = new Quat();

@@ -25,11 +25,8 @@
 //   [13, from, into | -1]               setGasTube: the gas from's liquid releases led into into's (or the tube out, −1)
 //   [14, plate, set_C | null]           setHotplate: a hot plate's heater set to set_C °C, or off (null)
 
-import type { Quat } from '../liquid/math/quat';
-import type { Vec3 } from '../liquid/math/vec3';
 import { MODEL_VERSION } from '../liquid/version';
-import { TAP_ID } from './dispensers';
-import { SUCTION_MODES, type SuctionMode } from './pipette';
+import type { KindOp, LabOp, PoseOp, ReleaseOp, RestoreOp } from './apparatus/ops';
 import type { LabModel, LabRecorder } from './LabModel';
 import type { LabSnapshot } from './lab-snapshot';
 
@@ -80,86 +77,40 @@ export class ActionRecorder implements LabRecorder {
     model.record(this);
   }
 
-  pose(id: string, p: Readonly<Vec3>, q: Readonly<Quat>): void {
+  /** One applied op, in the log's compact form (the model's core ops here, each kind's through its codec). */
+  input(op: LabOp | KindOp): void {
     if (!this.keep) return;
-    const i = this.index(id);
-    const v = [p.x, p.y, p.z, q.x, q.y, q.z, q.w];
-    const last = this.lastPose.get(i);
-    if (last?.every((x, k) => Object.is(x, v[k]))) this.pending.push([0, i]);
-    else {
-      this.lastPose.set(i, v);
-      this.pending.push([0, i, ...v]);
+    switch (op.op) {
+      case 'pose': {
+        const o = op as PoseOp;
+        const i = this.index(o.id);
+        const v = [...o.position.slice(0, 3), ...o.orientation.slice(0, 4)];
+        const last = this.lastPose.get(i);
+        if (last?.every((x, k) => Object.is(x, v[k]))) this.pending.push([0, i]);
+        else {
+          this.lastPose.set(i, v);
+          this.pending.push([0, i, ...v]);
+        }
+        return;
+      }
+      case 'release': {
+        const o = op as ReleaseOp;
+        this.pending.push([1, ...o.position.slice(0, 3), ...o.velocity.slice(0, 3), o.volume, ...o.conc]);
+        return;
+      }
+      case 'reset':
+        this.pending.push([5]);
+        return;
+      case 'restore':
+        this.pending.push([6, this.snapshots.length]);
+        this.snapshots.push(structuredClone((op as RestoreOp).snapshot));
+        return;
+      default: {
+        const c = this.model.codec(op.op);
+        if (!c) throw new Error(`the action log has no record for op ${op.op}`);
+        this.pending.push([c.code, ...c.encode(op as KindOp, (id) => this.index(id))]);
+      }
     }
-  }
-
-  drop(dropper: string): void {
-    if (this.keep) this.pending.push([3, this.index(dropper)]);
-  }
-
-  squeeze(id: string, on: boolean): void {
-    if (this.keep) this.pending.push([4, this.index(id), on ? 1 : 0]);
-  }
-
-  tap(on: boolean, flow: number | undefined): void {
-    if (this.keep) this.pending.push([2, this.index(TAP_ID), on ? 1 : 0, flow ?? null]);
-  }
-
-  stopcock(burette: string, open: number): void {
-    if (this.keep) this.pending.push([7, this.index(burette), open]);
-  }
-
-  suction(pipette: string, mode: SuctionMode): void {
-    if (this.keep) this.pending.push([8, this.index(pipette), SUCTION_MODES.indexOf(mode)]);
-  }
-
-  probe(instrument: string, container: string | null, x: number, h: number): void {
-    if (this.keep) this.pending.push([9, this.index(instrument), container === null ? -1 : this.index(container), x, h]);
-  }
-
-  calibrate(meter: string, buffer: number): void {
-    if (this.keep) this.pending.push([10, this.index(meter), buffer]);
-  }
-
-  dip(strips: string, container: string): void {
-    if (this.keep) this.pending.push([11, this.index(strips), this.index(container)]);
-  }
-
-  invert(container: string): void {
-    if (this.keep) this.pending.push([12, this.index(container)]);
-  }
-
-  gasTube(from: string, into: string | null): void {
-    if (this.keep) this.pending.push([13, this.index(from), into === null ? -1 : this.index(into)]);
-  }
-
-  hotplate(plate: string, set_C: number | null): void {
-    if (this.keep) this.pending.push([14, this.index(plate), set_C]);
-  }
-
-  dropSolid(solid: string, container: string): void {
-    if (this.keep) this.pending.push([20, this.index(solid), this.index(container)]);
-  }
-
-  releaseSolid(solid: string): void {
-    if (this.keep) this.pending.push([21, this.index(solid)]);
-  }
-
-  stirrer(plate: string, rpm: number): void {
-    if (this.keep) this.pending.push([22, this.index(plate), rpm]);
-  }
-
-  release(p: Readonly<Vec3>, v: Readonly<Vec3>, volume: number, conc: ArrayLike<number>): void {
-    if (this.keep) this.pending.push([1, p.x, p.y, p.z, v.x, v.y, v.z, volume, ...Array.from(conc)]);
-  }
-
-  reset(): void {
-    if (this.keep) this.pending.push([5]);
-  }
-
-  restore(snapshot: LabSnapshot): void {
-    if (!this.keep) return;
-    this.pending.push([6, this.snapshots.length]);
-    this.snapshots.push(structuredClone(snapshot));
   }
 
   step(): void {

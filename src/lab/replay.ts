@@ -1,6 +1,6 @@
 // Replays an action log (action-log.ts) headless on the bench it was recorded on: the same
-// LabModel (benchModel(freeBench())), the same inputs in the same order through the model's
-// own inputs, the same fixed steps — so the same bits. Checks the invariants (assertions.ts)
+// LabModel (benchModel(freeBench())), the same inputs in the same order, each log record read back
+// as the op it stands for (recordToOp) and applied through the model's one door (apply), the same fixed steps — so the same bits. Checks the invariants (assertions.ts)
 // after every entry, as ?ea does after every frame in the browser, and compares the final
 // totals and the step count with the browser's. A log recorded with another version of the
 // liquid model (src/liquid/version.ts; version-1 logs are model 1) still replays and is
@@ -8,14 +8,12 @@
 // (`meniscus replay`).
 
 import { z } from 'zod';
-import { Quat } from '../liquid/math/quat';
-import { Vec3 } from '../liquid/math/vec3';
 import { MODEL_VERSION } from '../liquid/version';
 import type { ActionLogData } from './action-log';
 import { checkWorld, type Violation } from './assertions';
 import { benchModel, freeBench } from './bench-layout';
 import type { LabModel } from './LabModel';
-import { SUCTION_MODES } from './pipette';
+import type { KindOp, LabOp } from './apparatus/ops';
 
 const Op = z.array(z.number().nullable()).min(1).max(64);
 export const ActionLogSchema = z.strictObject({
@@ -47,10 +45,6 @@ export interface ReplayResult {
   bitIdentical: boolean;
 }
 
-const _p = new Vec3();
-const _v = new Vec3();
-const _q = new Quat();
-
 /**
  * How close the replayed totals must come to the browser's, relative to all the liquid there
  * was. As a rule they are bit-identical; this bounds what a differently rounded last bit in
@@ -81,7 +75,7 @@ export function replay(log: ActionLogData, opts: { check?: boolean; model?: LabM
   let violation: ReplayResult['violation'] = null;
   log.frames.forEach((frame, f) => {
     const [steps, ...ops] = frame as [number, ...number[][]];
-    for (const op of ops) apply(model, log, last, op, f);
+    for (const rec of ops) model.apply(recordToOp(model, log, last, rec, f));
     for (let i = 0; i < steps; i++) model.step();
     if (check && !violation) {
       const v = checkWorld(model.world);
@@ -107,80 +101,45 @@ export function replay(log: ActionLogData, opts: { check?: boolean; model?: LabM
   return { frames: log.frames.length, steps: model.steps, model, violation, compared, mismatches, bitIdentical };
 }
 
-function apply(model: LabModel, log: ActionLogData, last: Map<number, number[]>, op: number[], f: number): void {
+/**
+ * One compact log record as the op it stands for (action-log.ts): the core records here, each
+ * kind's through its codec. `last` keeps each object's last pose for the records that repeat it.
+ * Throws an Error naming the entry for a record that does not fit the log.
+ */
+export function recordToOp(model: LabModel, log: ActionLogData, last: Map<number, number[]>, rec: readonly (number | null)[], f: number): LabOp | KindOp {
   const name = (i: number) => {
     const id = log.objects[i];
-    if (id === undefined) throw new Error(`frames.${f}: object index ${i} is not in objects`);
+    if (id === undefined) throw new Error(`object index ${i} is not in objects`);
     return id;
   };
-  switch (op[0]) {
-    case 0: {
-      const i = op[1];
-      const v = op.length > 2 ? op.slice(2, 9) : last.get(i);
-      if (v?.length !== 7 || !v) throw new Error(`frames.${f}: a pose of ${name(i)} repeats one never given`);
-      last.set(i, v);
-      model.setPose(name(i), _p.set(v[0], v[1], v[2]), _q.set(v[3], v[4], v[5], v[6]));
-      return;
+  try {
+    const code = rec[0] as number;
+    switch (code) {
+      case 0: {
+        const i = rec[1] as number;
+        const v = rec.length > 2 ? (rec.slice(2, 9) as number[]) : last.get(i);
+        if (v?.length !== 7 || !v) throw new Error(`a pose of ${name(i)} repeats one never given`);
+        last.set(i, v);
+        return { op: 'pose', id: name(i), position: [v[0], v[1], v[2]], orientation: [v[3], v[4], v[5], v[6]] };
+      }
+      case 1: {
+        const n = rec as number[];
+        return { op: 'release', position: [n[1], n[2], n[3]], velocity: [n[4], n[5], n[6]], volume: n[7], conc: n.slice(8) };
+      }
+      case 5:
+        return { op: 'reset' };
+      case 6: {
+        const snap = log.snapshots?.[rec[1] as number];
+        if (snap === undefined) throw new Error(`snapshot ${rec[1]} is not in snapshots`);
+        return { op: 'restore', snapshot: snap };
+      }
+      default: {
+        const c = model.codec(code);
+        if (!c) throw new Error(`unknown op ${code}`);
+        return c.decode(rec.slice(1), name);
+      }
     }
-    case 1:
-      model.release(_p.set(op[1], op[2], op[3]), _v.set(op[4], op[5], op[6]), op[7], op.slice(8));
-      return;
-    case 2:
-      name(op[1]);
-      model.setTap(op[2] === 1, op[3] ?? undefined);
-      return;
-    case 3:
-      model.drop(name(op[1]));
-      return;
-    case 4:
-      model.setSqueezing(name(op[1]), op[2] === 1);
-      return;
-    case 5:
-      model.reset();
-      return;
-    case 6: {
-      const snap = log.snapshots?.[op[1]];
-      if (snap === undefined) throw new Error(`frames.${f}: snapshot ${op[1]} is not in snapshots`);
-      model.restore(snap);
-      return;
-    }
-    case 7:
-      model.setStopcock(name(op[1]), op[2]);
-      return;
-    case 8: {
-      const mode = SUCTION_MODES[op[2]];
-      if (mode === undefined) throw new Error(`frames.${f}: suction mode ${op[2]} is not one of ${SUCTION_MODES.length}`);
-      model.setSuction(name(op[1]), mode);
-      return;
-    }
-    case 9:
-      model.setProbe(name(op[1]), op[2] === -1 ? null : name(op[2]), op[3], op[4]);
-      return;
-    case 10:
-      model.calibrateMeter(name(op[1]), op[2]);
-      return;
-    case 11:
-      model.dip(name(op[1]), name(op[2]));
-      return;
-    case 12:
-      model.invert(name(op[1]));
-      return;
-    case 20:
-      model.dropSolid(name(op[1]), name(op[2]));
-      return;
-    case 21:
-      model.releaseSolid(name(op[1]));
-      return;
-    case 22:
-      model.setStirrer(name(op[1]), op[2]);
-      return;
-    case 14:
-      model.setHotplate(name(op[1]), op[2] === null ? null : op[2]);
-      return;
-    case 13:
-      model.setGasTube(name(op[1]), op[2] === -1 ? null : name(op[2]));
-      return;
-    default:
-      throw new Error(`frames.${f}: unknown op ${op[0]}`);
+  } catch (e) {
+    throw new Error(`frames.${f}: ${(e as Error).message}`);
   }
 }
