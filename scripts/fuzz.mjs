@@ -68,9 +68,12 @@ async function phase(mode, ms) {
   }
   await page.evaluate(() => window.meniscusDebug.stopFuzz());
   await page.waitForTimeout(500);
-  status = await page.evaluate(() => window.meniscusDebug.status());
-  const log = await page.evaluate(() => window.meniscusDebug.log());
-  const report = await page.evaluate(() => window.meniscus.report());
+  // one evaluate, so the status, the log and the report are of the same step: the lab keeps
+  // stepping between two evaluates, and a step count printed from an earlier one disagrees with
+  // the log's (71 925 printed for a log of 71 934 steps)
+  const seen = await page.evaluate(() => ({ status: window.meniscusDebug.status(), log: window.meniscusDebug.log(), report: window.meniscus.report() }));
+  status = seen.status;
+  const { log, report } = seen;
   const file = join(artifacts, `fuzz-${seed}-${mode}.json`);
   writeFileSync(file, JSON.stringify(log));
   await page.close();

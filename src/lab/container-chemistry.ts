@@ -1,6 +1,7 @@
 // One container's chemistry (docs/chemistry-in-the-liquid.md): its Solution built from the
 // primary-volume tracers (moles = Σ_j V_j·c_j), re-solved by its own Speciator (warm start)
-// when the tracers changed — at most every THROTTLE_STEPS steps, and always on sync() —, its
+// when the tracers changed — inside the step, at most every THROTTLE_STEPS steps, and when the
+// model is built or restored, never because a reader asked (report() is a pure read) —, its
 // Sediment (suspended vs settled precipitate; stirring resuspends), and, as the container's
 // CellColourer, the colour of every lattice cell from the local mixture: dye transmittance ×
 // the chemistry colour of the cell's mix looked up in a MixtureColourLUT whose first source is
@@ -68,6 +69,8 @@ export class ContainerChemistry implements CellColourer {
   /** the liquid's temperature (null: no heat channel in the run) */
   readonly heat: ContainerHeat | null;
   private solveWarm = false;
+  /** the next solve starts cold (after a restore: what follows depends on the restored tracers alone) */
+  private cold = false;
   private readonly solveAtFn = (t: number): number => this.solveAt(t);
   /** tracer channels the kinetics writes every step (they alone ask for no re-solve) */
   private readonly quiet: Uint8Array;
@@ -124,7 +127,12 @@ export class ContainerChemistry implements CellColourer {
     this.bulkStale = true;
   }
 
-  /** Re-solves now if the tracers changed since the last solve (before a report). */
+  /**
+   * Re-solves now if the tracers changed since the last solve. This writes the model (the solve
+   * is the next one's warm start, and settleFast moves extents into the tracers), so only the
+   * model's own schedule calls it — when the lab is built and after a restore —, never a reader:
+   * a solve at a time the view chose would make the run depend on when it looked.
+   */
   sync(): void {
     const t = this.container.tracer;
     for (let k = 0; k < t.length; k++) if (t[k] !== this.last[k]) this.dirty = true;
@@ -136,11 +144,25 @@ export class ContainerChemistry implements CellColourer {
     this.bulkStale = true;
   }
 
+  /**
+   * After a restore: solved again from the restored tracers alone, cold, so the state after a
+   * restore is the same whatever the lab ran before it (a warm start from the pre-restore
+   * equilibrium converges to other last bits).
+   */
+  restart(): void {
+    this.cold = true;
+    this.dirty = true;
+    this.heat?.restart();
+    this.last.set(this.container.tracer);
+    this.solve();
+  }
+
   private solve(): void {
     this.solveOnce();
     // a process instant on the frame's scale is taken to its headroom now, then solved once more
     if (this.kinetics?.settleFast()) this.solveOnce();
     this.solves++;
+    this.cold = false;
     this.dirty = false;
     this.sinceSolve = 0;
     this.bulkStale = true;
@@ -156,7 +178,7 @@ export class ContainerChemistry implements CellColourer {
       spec.setEmpty('empty', 'empty container');
     } else {
       const heat = this.heat;
-      this.solveWarm = this.solves > 0 && spec.converged && spec.status === 'ok';
+      this.solveWarm = !this.cold && this.solves > 0 && spec.converged && spec.status === 'ok';
       if (heat) heat.solve(this.solveAtFn);
       else this.solveAt(25);
     }
@@ -325,9 +347,16 @@ export class ContainerChemistry implements CellColourer {
     out[o + 2] = t2 * clamp01(lo[2] + d[2]);
   }
 
-  /** The report fields of issue 5 (allocates; not for hot loops). */
+  /**
+   * The report's chemistry fields (allocates; not for hot loops). A pure read of the last
+   * scheduled solve: it changes nothing the step reads, so a report at any moment leaves the run
+   * as it was. That solve lags a change of the tracers by at most THROTTLE_STEPS steps (25 ms),
+   * and a slow process by less than RESOLVE_FRACTION of its extent (container-kinetics.ts) —
+   * less than a learner can see, and the very equilibrium the model itself steps from. A fresher
+   * solve into scratch storage would cost a cold solve per glass per report and still could not
+   * show what settleFast would do without writing the tracers.
+   */
   report(): ChemistryReport & { color_linear: [number, number, number] } {
-    this.sync();
     const s = this.speciation;
     const empty = !(this.container.volume > EMPTY_GLASS_M3);
     const rgb: [number, number, number] = [1, 1, 1];

@@ -195,6 +195,11 @@ export class ContainerHeat {
     return n;
   }
 
+  /** After a restore: the wetted area is worked out afresh (its cache was of the level before the restore). */
+  restart(): void {
+    this.areaLevel = Number.NaN;
+  }
+
   /** Adds `q` J of heat to the liquid from outside (counted as sourced); its temperature follows at once. */
   addHeat(q: number): void {
     if (!Number.isFinite(q) || q === 0) return;

@@ -51,6 +51,8 @@ export class LabChemistry {
     this.containers.push(cc);
     this.tubes.push(null);
     this.byId.set(id, cc);
+    // solved as it is built, so a report before the first step reads a real equilibrium (reports never solve)
+    cc.sync();
     return cc;
   }
 
@@ -126,9 +128,14 @@ export class LabChemistry {
     return out;
   }
 
-  /** Every container re-solved if its contents changed (before a report). */
+  /** Every container re-solved now if its contents changed: a model write (ContainerChemistry.sync), never a reader's. */
   sync(): void {
     for (const cc of this.containers) cc.sync();
+  }
+
+  /** After a restore: every container solved cold from its restored tracers (ContainerChemistry.restart). */
+  restart(): void {
+    for (const cc of this.containers) cc.restart();
   }
 
   /**

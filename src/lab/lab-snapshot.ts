@@ -1,7 +1,8 @@
 // Saving and restoring a running lab (autosave, reload): the world's conserved state
 // (src/liquid/snapshot.ts) plus a label of the bench it belongs to, so a save from one lesson
-// is never restored onto another. Chemistry is derived from the tracers and re-solved after a
-// restore. Errors name the field.
+// is never restored onto another. Chemistry is derived from the tracers and re-solved, cold,
+// after a restore. Taking a snapshot is a pure read: it changes nothing the step reads. Errors
+// name the field.
 
 import { restoreWorld, SnapshotError, snapshotWorld, type WorldSnapshot } from '../liquid/snapshot';
 import type { LiquidWorld } from '../liquid/world';
@@ -42,7 +43,7 @@ export function restoreLab(world: LiquidWorld, chemistry: LabChemistry | null, b
     if (e instanceof SnapshotError) throw new SnapshotError(`world.${e.path}`, e.message.slice(e.path.length + 2));
     throw e;
   }
-  chemistry?.sync();
+  chemistry?.restart();
 }
 
 export { SnapshotError };

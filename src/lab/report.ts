@@ -62,7 +62,8 @@ export interface LabReport extends Omit<WorldReport, 'containers'> {
 
 /** The world's report plus each container's chemistry, its colour taken from the absorption spectra of what it holds. */
 export function labReport(world: LiquidWorld, chemistry: LabChemistry, instruments?: Instruments, heaters?: Heaters): LabReport {
-  chemistry.sync();
+  // a pure read: nothing here solves or steps the model (the chemistry shows its last scheduled
+  // solve), so when and how often a view asks for a report never changes the run
   const r = worldReport(world);
   const containers: Record<string, LabContainerReport> = Object.create(null);
   for (const cc of chemistry.containers) {

@@ -1,0 +1,107 @@
+// Reading the lab changes nothing (MODEL.md's fixed step: inputs before the step, results read
+// after it). The free bench — the one the fuzzers and `meniscus replay` run — with heat (a beaker
+// on the hot plate), ice melting into copper sulfate with zinc in it, marble and acid giving off
+// CO₂, and silver chloride precipitating, is run twice on the same inputs; the second run is read at random steps
+// the way the browser reads it (reports for the HUD, access and lessons, autosave snapshots, the
+// view's colour reads, the puddle's cells). The runs must end in the same bits: the same report
+// and the same snapshot, so a report is a function of the inputs alone.
+import { describe, expect, it } from 'vitest';
+import { benchModel, freeBench } from '../../src/lab/bench-layout';
+import type { LabModel } from '../../src/lab/LabModel';
+import { HOTPLATE } from '../../src/lab/layout';
+import { Quat } from '../../src/liquid/math/quat';
+import { Vec3 } from '../../src/liquid/math/vec3';
+
+const STEPS = 3000;
+
+/** a small seeded generator (mulberry32), so the reads fall at the same irregular steps every run */
+function rng(seed: number): () => number {
+  let a = seed >>> 0;
+  return () => {
+    a = (a + 0x6d2b79f5) >>> 0;
+    let t = a;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+
+const q = new Quat();
+
+/** The inputs, by step: the same for both runs. */
+function inputs(m: LabModel, step: number): void {
+  if (step === 0) {
+    m.setPose('beaker-100', new Vec3(...HOTPLATE.position), q);
+    m.setHotplate(HOTPLATE.id, 300);
+    m.dropSolid('ice-1', 'beaker-250');
+    m.dropSolid('zinc-granule', 'beaker-250');
+    m.dropSolid('marble-chip', 'beaker-100');
+    m.setPose('dropper-hcl', new Vec3(HOTPLATE.position[0], 0.14, HOTPLATE.position[2]), q);
+    m.setPose('dropper-agno3', new Vec3(0.12, 0.2, -0.16), q);
+  }
+  // acid onto the marble on the plate, silver nitrate into the salt in test tube 1
+  if (step % 40 === 5 && step < 2000) m.drop('dropper-hcl');
+  if (step % 60 === 7 && step < 1500) m.drop('dropper-agno3');
+  if (step === 1200) m.dropSolid('ice-2', 'beaker-100');
+}
+
+/** Everything a view, the HUD, access, a lesson or the autosave reads, all at once. */
+function readAll(m: LabModel, buf: Float32Array, rgb: number[]): void {
+  m.report();
+  m.snapshot(new Date(0));
+  for (const cc of m.chemistry.containers) {
+    cc.bulkColour(rgb);
+    cc.revision();
+    const mix = cc.container.mixing;
+    mix.surfaceColours(buf);
+    mix.planeColours(buf);
+    mix.meanDisplayColour(rgb);
+  }
+  m.chemistry.puddle.refresh(1000);
+  m.chemistry.puddle.pHAt(-0.2, -0.08);
+}
+
+function run(read: boolean): { report: string; snapshot: string; solved: number } {
+  const m = benchModel(freeBench());
+  const next = rng(20261225);
+  const buf = new Float32Array(1 << 16);
+  const rgb = [0, 0, 0];
+  let reads = 0;
+  for (let s = 0; s < STEPS; s++) {
+    // a read before the inputs and one between them and the step: both are moments a browser reads at
+    if (read && next() < 0.02) {
+      readAll(m, buf, rgb);
+      reads++;
+    }
+    inputs(m, s);
+    if (read && next() < 0.01) {
+      readAll(m, buf, rgb);
+      reads++;
+    }
+    m.step();
+  }
+  if (read) expect(reads).toBeGreaterThan(40);
+  const r = m.report();
+  // the step's wall-clock timings are the one thing that may differ between two runs
+  const { step_ms_median: _a, step_ms_p99: _b, ...diagnostics } = r.diagnostics;
+  return { report: JSON.stringify({ ...r, diagnostics }), snapshot: JSON.stringify(m.snapshot(new Date(0))), solved: m.chemistry.containers.reduce((n, cc) => n + cc.solves, 0) };
+}
+
+describe('reading the lab is pure', () => {
+  it('reports, snapshots and colour reads at random steps leave a run with heat, ice, gas and a precipitate bit for bit as it was', () => {
+    const quiet = run(false);
+    const watched = run(true);
+    const r = JSON.parse(quiet.report);
+    // the bench did what the test is about: the plate heats, ice melts, CO₂ leaves, zinc and ice are in the copper
+    expect(r.containers['beaker-100'].temperature_C).toBeGreaterThan(26);
+    expect(r.solids['ice-1'].melted_mL).toBeGreaterThan(0.05);
+    expect(r.solids['ice-1'].in).toBe('beaker-250');
+    expect(r.containers['beaker-250'].temperature_C).toBeLessThan(24.9);
+    expect(r.containers['beaker-100'].gas_released_mol.CO2).toBeGreaterThan(0);
+    expect(r.containers['tube-1'].solids_mg.AgCl).toBeGreaterThan(0);
+    // the reads asked for no solve of their own, and changed no bit
+    expect(watched.solved).toBe(quiet.solved);
+    expect(watched.report).toBe(quiet.report);
+    expect(watched.snapshot).toBe(quiet.snapshot);
+  }, 240_000);
+});
