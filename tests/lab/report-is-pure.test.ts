@@ -4,11 +4,14 @@
 // CO₂, and silver chloride precipitating, is run twice on the same inputs; the second run is read at random steps
 // the way the browser reads it (reports for the HUD, access and lessons, autosave snapshots, the
 // view's colour reads, the puddle's cells). The runs must end in the same bits: the same report
-// and the same snapshot, so a report is a function of the inputs alone.
+// and the same snapshot, so a report is a function of the inputs alone. And a session read while
+// it is recorded (as the browser's is) replays headless, never read, to the same bits.
 import { describe, expect, it } from 'vitest';
+import { ActionRecorder } from '../../src/lab/action-log';
 import { benchModel, freeBench } from '../../src/lab/bench-layout';
 import type { LabModel } from '../../src/lab/LabModel';
 import { HOTPLATE } from '../../src/lab/layout';
+import { parseActionLog, replay } from '../../src/lab/replay';
 import { Quat } from '../../src/liquid/math/quat';
 import { Vec3 } from '../../src/liquid/math/vec3';
 
@@ -61,13 +64,13 @@ function readAll(m: LabModel, buf: Float32Array, rgb: number[]): void {
   m.chemistry.puddle.pHAt(-0.2, -0.08);
 }
 
-function run(read: boolean): { report: string; snapshot: string; solved: number } {
-  const m = benchModel(freeBench());
+/** Runs the inputs for `steps` steps on `m`, read at random moments when `read`; returns how many reads were made. */
+function drive(m: LabModel, steps: number, read: boolean): number {
   const next = rng(20261225);
   const buf = new Float32Array(1 << 16);
   const rgb = [0, 0, 0];
   let reads = 0;
-  for (let s = 0; s < STEPS; s++) {
+  for (let s = 0; s < steps; s++) {
     // a read before the inputs and one between them and the step: both are moments a browser reads at
     if (read && next() < 0.02) {
       readAll(m, buf, rgb);
@@ -80,11 +83,21 @@ function run(read: boolean): { report: string; snapshot: string; solved: number 
     }
     m.step();
   }
-  if (read) expect(reads).toBeGreaterThan(40);
+  return reads;
+}
+
+/** The report as JSON, without the step's wall-clock timings (the one thing two runs may differ in). */
+function reportJson(m: LabModel): string {
   const r = m.report();
-  // the step's wall-clock timings are the one thing that may differ between two runs
   const { step_ms_median: _a, step_ms_p99: _b, ...diagnostics } = r.diagnostics;
-  return { report: JSON.stringify({ ...r, diagnostics }), snapshot: JSON.stringify(m.snapshot(new Date(0))), solved: m.chemistry.containers.reduce((n, cc) => n + cc.solves, 0) };
+  return JSON.stringify({ ...r, diagnostics });
+}
+
+function run(read: boolean): { report: string; snapshot: string; solved: number } {
+  const m = benchModel(freeBench());
+  const reads = drive(m, STEPS, read);
+  if (read) expect(reads).toBeGreaterThan(40);
+  return { report: reportJson(m), snapshot: JSON.stringify(m.snapshot(new Date(0))), solved: m.chemistry.containers.reduce((n, cc) => n + cc.solves, 0) };
 }
 
 describe('reading the lab is pure', () => {
@@ -103,5 +116,18 @@ describe('reading the lab is pure', () => {
     expect(watched.solved).toBe(quiet.solved);
     expect(watched.report).toBe(quiet.report);
     expect(watched.snapshot).toBe(quiet.snapshot);
+  }, 240_000);
+
+  it('a session read at random moments while it is recorded replays headless (never read) to the same totals, steps and report', () => {
+    const m = benchModel(freeBench());
+    const rec = new ActionRecorder(m, 20261225, 'desktop');
+    expect(drive(m, 2000, true)).toBeGreaterThan(30);
+    const r = replay(parseActionLog(JSON.stringify(rec.data())));
+    expect(r.violation).toBeNull();
+    expect(r.compared).toBe(true);
+    expect(r.mismatches).toEqual([]);
+    expect(r.bitIdentical).toBe(true);
+    expect(r.steps).toBe(2000);
+    expect(reportJson(r.model)).toBe(reportJson(m));
   }, 240_000);
 });
