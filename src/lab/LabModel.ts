@@ -29,18 +29,19 @@ import type { Pipettes } from './apparatus/pipette/index';
 import { DEFAULT_KINDS } from './apparatus/registry';
 import type { Tap } from './apparatus/tap/index';
 import type { VolFlasks } from './apparatus/vol-flask/index';
-import type { Burette } from './burette';
-import type { Dropper, WashBottle } from './dispensers';
-import type { Heaters } from './hotplate';
+import type { Burette } from './apparatus/burette/burette';
+import type { Dropper, WashBottle } from './apparatus/dispensers/dispensers';
+import type { Heaters } from './apparatus/hotplate/hotplate';
 import type { InstrumentSpec, Instruments } from './instruments/instruments';
 import { PROBE_DEFAULT_HEIGHT } from './instruments/instruments';
 import { type BenchSpec, buildLabBench, WATER_PRIMARY } from './lab-builder';
 import type { LabChemistry } from './lab-chemistry';
 import { type LabSnapshot, restoreLab, snapshotLab } from './lab-snapshot';
-import type { Pipette, SuctionMode } from './pipette';
+import type { Pipette, SuctionMode } from './apparatus/pipette/pipette';
 import type { PrimaryTable } from './primaries';
 import { type LabReport, labReport } from './report';
-import type { BenchPlate, BenchSolid, Stirrers } from './solids-lab';
+import type { BenchPlate, Stirrers } from './apparatus/hotplate/stirrers';
+import type { BenchSolid } from './apparatus/solids/solids';
 
 export type { LabOp, KindOp } from './apparatus/ops';
 
@@ -148,6 +149,7 @@ export class LabModel {
       this.codecsByOp.set(c.op, c);
       this.codecsByCode.set(c.code, c);
     }
+    for (const op of Object.keys(part.ops ?? {})) if (!this.codecsByOp.has(op)) throw new Error(`apparatus kind ${kind.name}: op ${op} has no log record (codecs)`);
     for (const phase of Object.keys(part.steps ?? {}) as StepPhase[]) if (!steps.includes(phase)) throw new Error(`apparatus kind ${kind.name} steps ${phase}, but its registry line does not list it`);
     for (const phase of steps) {
       const f = part.steps?.[phase];

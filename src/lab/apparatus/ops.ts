@@ -6,7 +6,7 @@
 // restore — belong to the model itself. Units: SI (m, m³, m³/s, s), the plate in °C, rpm.
 
 import type { LabSnapshot } from '../lab-snapshot';
-import type { SuctionMode } from '../pipette';
+import type { SuctionMode } from './pipette/pipette';
 
 export type Vec3Tuple = [x: number, y: number, z: number];
 export type QuatTuple = [x: number, y: number, z: number, w: number];

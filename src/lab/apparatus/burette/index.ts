@@ -1,10 +1,10 @@
 // The burette kind: each glass with a stopcock (the Burette object and its orifice law,
-// src/lab/burette.ts). Op: stopcock (turned to 0 closed … 1 open). Before the world's step an
+// burette.ts beside it). Op: stopcock (turned to 0 closed … 1 open). Before the world's step an
 // opened burette runs out of its tip, drop by drop or as a stream. Its share of the snapshot is
 // `stopcocks` (opening, the hanging drop, drops fallen). Units: SI (m, m³, s).
 
 import { Vec3 } from '../../../liquid/math/vec3';
-import { BURETTE_DROP_SPEED, BURETTE_TIP_BELOW, Burette } from '../../burette';
+import { BURETTE_DROP_SPEED, BURETTE_TIP_BELOW, Burette } from './burette';
 import type { LabSnapshot } from '../../lab-snapshot';
 import { codec, id, num } from '../codec';
 import type { Apparatus, ApparatusContext, ApparatusKind } from '../kind';

@@ -1,4 +1,4 @@
-// The dispensers kind: dropper bottles and wash bottles (the objects in src/lab/dispensers.ts).
+// The dispensers kind: dropper bottles and wash bottles (the objects in dispensers.ts beside it).
 // Ops: drop (one drop at the dropper's tip), squeeze (a wash bottle squirts WASH_SQUIRT_RATE
 // every step while squeezed, before the world's step). Their poses are set through the model's
 // pose op and saved in the snapshot's `dispensers` (where a reset puts them back); a squeeze is
@@ -6,7 +6,7 @@
 
 import { Quat } from '../../../liquid/math/quat';
 import { Vec3 } from '../../../liquid/math/vec3';
-import { DEFAULT_DROP_VOLUME, Dropper, WASH_SQUIRT_RATE, WashBottle } from '../../dispensers';
+import { DEFAULT_DROP_VOLUME, Dropper, WASH_SQUIRT_RATE, WashBottle } from './dispensers';
 import { codec, id } from '../codec';
 import type { LabSnapshot } from '../../lab-snapshot';
 import { type Apparatus, type ApparatusContext, type ApparatusKind, setShare, shareOf } from '../kind';

@@ -1,4 +1,4 @@
-// The funnel kind: each funnel on the bench (src/lab/funnel.ts). No ops of its own — it is
+// The funnel kind: each funnel on the bench (funnel.ts beside it). No ops of its own — it is
 // posed, and set down in a narrow glass's mouth where `seatOf` says. Before the world's step
 // its liquid runs out through its stem by the orifice law on the head above the stem's end.
 // Nothing to save beyond the world's liquid. Units: SI (m, m³, s).
@@ -6,7 +6,7 @@
 import { Vec3 } from '../../../liquid/math/vec3';
 import { orificeOutflow } from '../../../liquid/volumetric/delivery';
 import { FUNNEL_STEM_BORE } from '../../../liquid/volumetric/glassware';
-import { funnelHead, funnelSeat, isFunnel } from '../../funnel';
+import { funnelHead, funnelSeat, isFunnel } from './funnel';
 import type { Apparatus, ApparatusContext, ApparatusKind } from '../kind';
 
 const _p = new Vec3();

@@ -1,12 +1,12 @@
-// The hot-plate kind: each plate's magnetic stirrer (src/lab/solids-lab.ts Stirrers) and heater
-// (src/lab/hotplate.ts Heaters). Ops: stirrer (rpm), hotplate (a setting in °C, or off). Before
+// The hot-plate kind: each plate's magnetic stirrer (stirrers.ts beside it) and heater
+// (hotplate.ts). Ops: stirrer (rpm), hotplate (a setting in °C, or off). Before
 // the world's step the stirrers tell the world which glass stands on a running plate; after it
 // the tops follow their settings and heat the glasses standing on them. Its shares of the
 // snapshot are `stirrers` and `hotplates`, its section of the report `hotplates`. Units: SI
 // inside, °C, rpm.
 
-import { Heaters } from '../../hotplate';
-import { Stirrers } from '../../solids-lab';
+import { Heaters } from './hotplate';
+import { Stirrers } from './stirrers';
 import { codec, id, num } from '../codec';
 import type { LabSnapshot } from '../../lab-snapshot';
 import type { Apparatus, ApparatusContext, ApparatusKind } from '../kind';

@@ -1,10 +1,10 @@
-// The pipette kind: each volumetric pipette with its filler (src/lab/pipette.ts). Op: suction
+// The pipette kind: each volumetric pipette with its filler (pipette.ts beside it). Op: suction
 // (the filler's mode). Before the world's step the filler draws from the glass the tip is in,
 // or the pipette delivers freely through its tip. A mode is a hand on the filler, never saved:
 // a restored pipette holds. Units: SI (m, m³, s).
 
 import { Vec3 } from '../../../liquid/math/vec3';
-import { PIPETTE_DRAW_RATE, Pipette, pipetteOutflow, SUCTION_MODES } from '../../pipette';
+import { PIPETTE_DRAW_RATE, Pipette, pipetteOutflow, SUCTION_MODES } from './pipette';
 import { codec, id } from '../codec';
 import type { Apparatus, ApparatusContext, ApparatusKind } from '../kind';
 import type { SuctionOp } from '../ops';

@@ -1,5 +1,5 @@
 // The solids kind: the bodies the bench starts with — ice cubes, marble chips, zinc granules,
-// stir bars (the world's rigid solids, src/liquid/solids; src/lab/solids-lab.ts). Ops:
+// stir bars (the world's rigid solids, src/liquid/solids; solids.ts beside it). Ops:
 // drop-solid (let go just over a glass's mouth), release-solid (a held body let go, falling with
 // the speed it moved at); holding one is the model's pose op. Ice melts into the bench's water,
 // at 0 °C and less the latent heat it took from the liquid (heat.ts). The bodies are saved with
@@ -10,7 +10,7 @@ import type { Vec3 } from '../../../liquid/math/vec3';
 import { LATENT_HEAT } from '../../../liquid/solids/melt';
 import { MELT_WATER_DENSITY } from '../../../liquid/solids/kinds';
 import { RHO_CP, ROOM_TEMPERATURE_C } from '../../heat';
-import { solidsReport } from '../../solids-lab';
+import { solidsReport } from './solids';
 import { codec, id } from '../codec';
 import type { Apparatus, ApparatusContext, ApparatusKind } from '../kind';
 import type { DropSolidOp, ReleaseSolidOp } from '../ops';

@@ -1,8 +1,8 @@
-// The tap kind: the bench's faucet (the world's faucet TAP_ID, src/lab/dispensers.ts). Op: tap
+// The tap kind: the bench's faucet (the world's faucet TAP_ID, ../dispensers/dispensers.ts). Op: tap
 // (on or off, and a new rate in m³/s). The faucet's state is the world's, so it is saved with
 // the world's snapshot. Units: SI (m³/s).
 
-import { TAP_ID } from '../../dispensers';
+import { TAP_ID } from '../dispensers/dispensers';
 import { codec, num } from '../codec';
 import type { Apparatus, ApparatusContext, ApparatusKind } from '../kind';
 import type { TapOp } from '../ops';

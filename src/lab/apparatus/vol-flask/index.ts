@@ -1,8 +1,8 @@
-// The volumetric-flask kind: each stoppered flask (src/lab/vol-flask.ts). Op: invert (once: its
+// The volumetric-flask kind: each stoppered flask (vol-flask.ts beside it). Op: invert (once: its
 // colour lattices move half way to their mean). It counts the inversions since the start (the
 // view draws each one) and saves them as the snapshot's `inversions`. Units: SI.
 
-import { hasStopper, INVERSION_MIX } from '../../vol-flask';
+import { hasStopper, INVERSION_MIX } from './vol-flask';
 import { codec, id } from '../codec';
 import type { LabSnapshot } from '../../lab-snapshot';
 import { type Apparatus, type ApparatusContext, type ApparatusKind, setShare, shareOf } from '../kind';
