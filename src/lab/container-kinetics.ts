@@ -10,9 +10,9 @@
 //     Δξ = h·(1 − e^(−r₀·dt/h₀)),
 // the closed form of dξ/dt = (r₀/h₀)·(h₀ − ξ): never past the headroom, never negative, exact for a
 // first-order law whatever dt is, and no stiffness limit on dt. A re-solve is asked for when the
-// extent moved since the last solve is RESOLVE_FRACTION of a consumed total (and always before a
-// report), so a slow process (a beaker losing CO₂ to the air over hours) does not re-solve every
-// few steps. Allocation-free per step; deterministic (portable exp). Units: mol, s, L, m², K.
+// extent moved since the last solve is RESOLVE_FRACTION of a consumed total (never for a report:
+// solves run on the model's schedule alone), so a slow process (a beaker losing CO₂ to the air
+// over hours) does not re-solve every few steps. Allocation-free per step; deterministic (portable exp). Units: mol, s, L, m², K.
 
 import * as pm from '../liquid/math/portable';
 import { SYSTEM, type Speciation } from '../chem/index';
