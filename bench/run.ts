@@ -73,4 +73,4 @@ if (!only || only === 'alloc-probe') {
   if (!json) console.log(`alloc-probe        heap growth over 10⁴ steps of a pour: ${grown} kB${gc ? '' : ' (run with --expose-gc for a clean figure)'}`);
 }
 if (json) console.log(JSON.stringify(results, null, 2));
-else console.log('targets (reported, not asserted): pour-200mL ≤ 0.3 ms; ice-4-cubes ≤ 0.3 ms; dribble-pour, puddle-spread ≤ 0.3 ms; lab-default ≤ 1.0 ms; cost linear in cells and particles; idle nearly free; no heap growth in the step loop');
+else console.log('targets (reported, not asserted): pour-200mL ≤ 0.3 ms; ice-4-cubes ≤ 0.3 ms; dribble-pour, puddle-spread ≤ 0.3 ms; lab-default ≤ 0.6 ms; lab-rest ≤ 0.05 ms; cost linear in cells and particles; idle nearly free; no heap growth in the step loop');

@@ -6,6 +6,7 @@ import { preset } from '../../src/liquid/geometry/shape';
 import { Quat, tiltQuat } from '../../src/liquid/math/quat';
 import { Vec3 } from '../../src/liquid/math/vec3';
 import { worldReport } from '../../src/liquid/report';
+import { restoreWorld, snapshotWorld, type WorldSnapshot } from '../../src/liquid/snapshot';
 import { LiquidWorld } from '../../src/liquid/world';
 
 const REST = new Quat().setAxisAngle(new Vec3(0, 0, 1), -Math.PI / 2);
@@ -15,13 +16,27 @@ const B_AT = new Vec3(0.15, 0, 0);
 
 /** Two beakers (A coloured, B clear), a rod lying on the bench, a marble chip on the bench and a stir bar in B. */
 function bench(sleep: boolean): LiquidWorld {
-  const w = new LiquidWorld({ sleep, gridN: 16, seed: 7 });
+  const w = new LiquidWorld({ sleep, gridN: 12, seed: 7 });
   w.addContainer({ id: 'A', shape: preset('beaker-250'), position: A_AT, orientation: new Quat(), volume_m3: 120e-6, tracer: [0.2, 0.4, 0.1] });
   w.addContainer({ id: 'B', shape: preset('beaker-100'), position: B_AT, orientation: new Quat(), volume_m3: 40e-6 });
   w.addRod({ id: 'rod', position: ROD_HOME, orientation: REST, radius: 0.003, length: 0.2 });
   w.addSolid({ id: 'chip', kind: 'marble', size: 0.008, position: new Vec3(-0.2, 0.004, 0.2) });
   w.addSolid({ id: 'bar', kind: 'stir-bar', size: 0.02, position: new Vec3(-0.25, 0.003, 0.2) });
   w.solids.dropInto(w.solids.body('bar')!, 1);
+  return w;
+}
+
+let settled: WorldSnapshot | null = null;
+
+/** The bench once its bar has settled in B, restored calm: every glass falls asleep within a few steps. */
+function calmBench(sleep: boolean): LiquidWorld {
+  if (!settled) {
+    const w = bench(true);
+    run(w, 600);
+    settled = JSON.parse(JSON.stringify(snapshotWorld(w))) as WorldSnapshot;
+  }
+  const w = bench(sleep);
+  restoreWorld(w, settled);
   return w;
 }
 
@@ -48,7 +63,7 @@ const _v = new Vec3();
 const _q = new Quat();
 
 type Op =
-  | { op: 'drop'; into: 0 | 1 }
+  | { op: 'drop'; into: 0 | 1; mL: number }
   | { op: 'nudge'; glass: 0 | 1; dx: number }
   | { op: 'tilt'; glass: 0 | 1; deg: number; steps: number }
   | { op: 'rod'; glass: 0 | 1; steps: number }
@@ -63,7 +78,7 @@ function apply(w: LiquidWorld, o: Op): void {
   switch (o.op) {
     case 'drop': {
       const c = w.containers[o.into];
-      w.emit(_p.copy(c.position).add(_v.set(0.004, 0.13, -0.003)), _v.set(0, -0.5, 0), 0.05e-6, [1, 0.2, 0]);
+      w.emit(_p.copy(c.position).add(_v.set(0.004, 0.13, -0.003)), _v.set(0, -0.5, 0), o.mL * 1e-6, [1, 0.2, 0]);
       run(w, 40);
       return;
     }
@@ -150,7 +165,7 @@ function maxDiff(a: unknown, b: unknown, path = ''): number {
 describe('sleeping glasses', () => {
   it('a still glass falls asleep, and then its steps take no sub-steps at all', () => {
     const w = bench(true);
-    apply(w, { op: 'drop', into: 0 });
+    apply(w, { op: 'drop', into: 0, mL: 0.05 });
     const took = untilAsleep(w);
     expect(took).toBeLessThan(20000);
     expect(w.solids.bodies.every((b) => b.asleep)).toBe(true);
@@ -213,21 +228,25 @@ describe('sleeping glasses', () => {
   it('random disturbances give the same reports with and without sleeping, and conserve volume and colour', () => {
     const side = fc.constantFrom<0 | 1>(0, 1);
     const op: fc.Arbitrary<Op> = fc.oneof(
-      fc.record({ op: fc.constant('drop' as const), into: side }),
+      fc.record({ op: fc.constant('drop' as const), into: side, mL: fc.double({ min: 0.05, max: 2, noNaN: true }) }),
       fc.record({ op: fc.constant('nudge' as const), glass: side, dx: fc.double({ min: -0.01, max: 0.01, noNaN: true }) }),
       fc.record({ op: fc.constant('tilt' as const), glass: side, deg: fc.double({ min: 2, max: 20, noNaN: true }), steps: fc.integer({ min: 10, max: 80 }) }),
       fc.record({ op: fc.constant('rod' as const), glass: side, steps: fc.integer({ min: 5, max: 120 }) }),
       fc.record({ op: fc.constant('transfer' as const), from: side, mL: fc.double({ min: 0.01, max: 5, noNaN: true }) }),
       fc.record({ op: fc.constant('dispense' as const), from: side, mL: fc.double({ min: 0.05, max: 1, noNaN: true }) }),
       fc.record({ op: fc.constant('solid' as const), into: side }),
-      fc.record({ op: fc.constant('rest' as const), steps: fc.integer({ min: 1, max: 1500 }) }),
+      // a disturbed surface takes some 5000 steps (its damping time is about 5 s) to sleep
+      fc.record({ op: fc.constant('rest' as const), steps: fc.integer({ min: 1, max: 7000 }) }),
     );
     let slept = 0;
+    // disturbances that found a glass asleep
+    let touched = 0;
     fc.assert(
-      fc.property(fc.array(op, { minLength: 1, maxLength: 6 }), (ops) => {
-        const on = bench(true);
-        const off = bench(false);
+      fc.property(fc.array(op, { minLength: 1, maxLength: 5 }), (ops) => {
+        const on = calmBench(true);
+        const off = calmBench(false);
         for (const o of ops) {
+          if (o.op !== 'rest') touched += on.sleepingCount();
           apply(on, o);
           apply(off, o);
           const a = state(on);
@@ -243,9 +262,10 @@ describe('sleeping glasses', () => {
         for (const v of drift) expect(Math.abs(v)).toBeLessThan(1e-12);
         for (const c of on.containers) for (let k = 0; k < 3; k++) expect(c.mixing.totalQ(k) * 1e-6).toBeCloseTo(c.tracer[k], 12);
       }),
-      { numRuns: 12, seed: 20261225 },
+      { numRuns: 16, seed: 20261225 },
     );
     // the property means something only if glasses did sleep during it
     expect(slept).toBeGreaterThan(0);
+    expect(touched).toBeGreaterThan(8);
   });
 });
