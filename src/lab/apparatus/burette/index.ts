@@ -63,6 +63,9 @@ export class Burettes implements Apparatus {
       b.open = st && ok(st.open) ? Math.min(1, st.open) : 0;
       b.pendant = st && ok(st.pendant) ? Math.min(st.pendant, this.ctx.world.container(b.id).volume) : 0;
       b.drops = st && ok(st.drops) ? Math.floor(st.drops) : 0;
+      // the last step's flow is the next step's to work out (a closed stopcock never does)
+      b.flow = 0;
+      b.dripping = true;
     }
   }
 }

@@ -37,8 +37,17 @@ export class InstrumentsApparatus implements Apparatus {
     if (inst) into.instruments = inst;
   }
 
+  /** The saved instruments; a probe saved in its holder also keeps the tip it was saved with (for a reset: the built one). */
   restore(from: LabSnapshot): void {
     this.instruments.restore(from.instruments);
+    const saved = from.instruments;
+    const tip = (p: { in: string | null; x: number; h: number }, s: { x?: unknown; h?: unknown } | undefined) => {
+      if (p.in !== null || !s || typeof s.x !== 'number' || typeof s.h !== 'number' || !Number.isFinite(s.x) || !Number.isFinite(s.h)) return;
+      p.x = s.x;
+      p.h = s.h;
+    };
+    for (const m of this.instruments.meters.values()) tip(m, saved?.meters?.[m.id]);
+    for (const t of this.instruments.thermometers.values()) tip(t, saved?.thermometers?.[t.id]);
   }
 
   report(): Record<string, unknown> {
