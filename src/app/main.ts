@@ -105,8 +105,9 @@ async function boot(): Promise<void> {
   if (params.stress > 0) lab.model.setTap(true, params.stress * lab.world.particleVolume);
   lab.hud.toolbar.appendChild(vrButton(lab.view.renderer, () => undefined, lab.i18n));
   if (params.perf) lab.hud.toggleFrameTime();
-  if (testHook) (await testHook).installHooks({ lab, access, session, ui, xrDevice });
-  await persisted; // the saved lab is back before the first frame
+  const autosave = await persisted; // the saved lab is back before the first frame
+  // the hooks are in place before the first frame, so a test that awaits meniscus.ready finds them all
+  if (testHook) (await testHook).installHooks({ lab, access, session, ui, xrDevice, autosave });
   lab.start();
 }
 

@@ -1,7 +1,8 @@
 // window.meniscus: a read-only hook for tests and tools. Every getter returns a copy (plain
 // JSON); nothing here can write into the model. The emulated XR device is exposed only with
 // ?xr=emulate, so tests can drive its controllers. Beside it, window.meniscusAccess
-// (src/app/accessHook.ts) for the accessibility tests.
+// (src/app/accessHook.ts) for the accessibility tests and window.meniscusAutosave, the autosave's
+// status (saves, failures, what was restored or set aside).
 // Test-only: main.ts loads this module with import() only under ?ea, ?fuzz or an automated
 // browser (navigator.webdriver, as the browser tests and the bench scripts drive it), and
 // installs it before the first frame, so `meniscus.ready` still resolves after it is there. It
@@ -18,6 +19,7 @@ import type { Access } from './access';
 import { installAccessHook } from './accessHook';
 import type { Lab } from './Lab';
 import type { LessonUI } from './LessonUI';
+import type { AutosaveStatus, LabAutosave } from './persist/LabAutosave';
 import { clientPoint, worldPoint } from './objectPoints';
 
 export interface MeniscusHook {
@@ -94,6 +96,7 @@ export interface MeniscusHook {
 declare global {
   interface Window {
     meniscus?: MeniscusHook;
+    meniscusAutosave?: { status(): AutosaveStatus & { enabled: boolean } };
   }
 }
 
@@ -104,12 +107,20 @@ export interface HookedApp {
   session: LessonSession | null;
   ui: LessonUI | null;
   xrDevice: unknown;
+  /** the lab's autosave, null when saving is off */
+  autosave: LabAutosave | null;
 }
 
-/** Installs window.meniscus and window.meniscusAccess; `ready` resolves after the first frame. */
+/** Installs window.meniscus, meniscusAccess and meniscusAutosave; `ready` resolves after the first frame. */
 export function installHooks(app: HookedApp): void {
   installHook(app);
   installAccessHook(app.lab.view, app.access.viewPrefs, app.access.vrPrefs);
+  const autosave = app.autosave;
+  Object.defineProperty(window, 'meniscusAutosave', {
+    value: Object.freeze({ status: () => ({ ...(autosave?.status ?? { saves: 0, failures: 0, lastError: null, loaded: null, setAside: null }), enabled: !!autosave }) }),
+    writable: false,
+    configurable: false,
+  });
 }
 
 function installHook({ lab, access, session, ui, xrDevice }: HookedApp): void {

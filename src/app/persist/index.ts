@@ -6,19 +6,13 @@
 //     particles and the tap come back; the poses of held objects do not, so nothing is left
 //     pouring in mid-air).
 // Reset itself (asking first, then LabModel.reset) is the Lab's. A lesson's lab is saved under
-// the learner's scope, so another learner or seed never gets it back. `window.meniscusAutosave.status()`
-// is a read-only view for tests.
+// the learner's scope, so another learner or seed never gets it back. The tests read its status
+// through `window.meniscusAutosave`, which the lazily loaded test hook installs (src/app/testHook.ts).
 
 import { IndexedDbKV, type KeyValueStore } from '../../lesson/autosave';
 import type { Lab } from '../Lab';
 import type { Notices } from '../faults/notice';
-import { type AutosaveStatus, LabAutosave, type NoticeKind } from './LabAutosave';
-
-declare global {
-  interface Window {
-    meniscusAutosave?: { status(): AutosaveStatus & { enabled: boolean } };
-  }
-}
+import { LabAutosave, type NoticeKind } from './LabAutosave';
 
 export interface PersistOptions {
   notices: Notices;
@@ -37,11 +31,6 @@ export async function installPersistence(lab: Pick<Lab, 'model' | 'restore' | 'o
     ? new LabAutosave(o.store ?? new IndexedDbKV(), { bench: lab.model.bench, snapshot: () => lab.model.snapshot(), restore: (snap) => lab.restore(snap) }, (kind, detail) => notice(o, t, kind, detail), o.key)
     : null;
   lab.onReset = () => void autosave?.save();
-  Object.defineProperty(window, 'meniscusAutosave', {
-    value: Object.freeze({ status: () => ({ ...(autosave?.status ?? { saves: 0, failures: 0, lastError: null, loaded: null, setAside: null }), enabled: !!autosave }) }),
-    writable: false,
-    configurable: false,
-  });
   if (!autosave) return null;
   if (o.restore !== false) await autosave.load();
   autosave.start();
