@@ -225,6 +225,27 @@ describe('sleeping glasses', () => {
     expect(a.surface.sleeping).toBe(false);
   });
 
+  it('ice resting in a glass keeps melting when the lab warms the liquid, as it does without sleeping', () => {
+    const worlds = [true, false].map((sleep) => {
+      // too little water to float it: the cube rests on the bottom, still while the liquid is below 0 °C
+      const w = new LiquidWorld({ sleep, gridN: 12 });
+      w.addContainer({ id: 'C', shape: preset('beaker-100'), position: A_AT, orientation: new Quat(), volume_m3: 2e-6 });
+      let T = -5;
+      w.solids.heat = { temperature: () => T };
+      w.addSolid({ id: 'ice', kind: 'ice', size: 0.015, position: new Vec3(-0.3, 0.0075, 0.2) });
+      w.solids.dropInto(w.solids.body('ice')!, 0);
+      run(w, 8000);
+      T = 20;
+      run(w, 240);
+      return w;
+    });
+    const [on, off] = worlds;
+    const ice = (w: LiquidWorld) => w.solids.body('ice')!;
+    expect(ice(off).melted).toBeGreaterThan(0);
+    expect(ice(on).melted).toBe(ice(off).melted);
+    expect(on.containers[0].volume).toBe(off.containers[0].volume);
+  });
+
   it('random disturbances give the same reports with and without sleeping, and conserve volume and colour', () => {
     const side = fc.constantFrom<0 | 1>(0, 1);
     const op: fc.Arbitrary<Op> = fc.oneof(

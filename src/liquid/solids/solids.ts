@@ -212,7 +212,8 @@ export class SolidSystem {
         }
       }
       if (sleep) {
-        b.asleep = b.stillSince(b.restState, _rest);
+        // ice in a glass melts as the lab's heat model warms the liquid, which the world does not see: it never sleeps
+        b.asleep = !(b.kind === 'ice' && b.host >= 0) && b.stillSince(b.restState, _rest);
         if (!b.asleep && b.host >= 0) this.containers[b.host].wake();
       }
     }
