@@ -153,6 +153,7 @@ export class ContainerChemistry implements CellColourer {
     this.cold = true;
     this.dirty = true;
     this.heat?.restart();
+    this.kinetics?.clear();
     this.last.set(this.container.tracer);
     this.solve();
   }

@@ -353,12 +353,13 @@ export class ContainerKinetics {
     this.tubeBubbleRate_mol_s = 0;
   }
 
-  /** Forget the rates (a restore or reset: the next solve sets them). */
+  /** Forget the rates and the bubbles rising now (a restore: the next solve and step set them afresh). */
   clear(): void {
     this.r0.fill(0);
     this.h0.fill(0);
     this.applied.fill(0);
     this.bubbleRate_mol_s = 0;
+    this.tubeBubbleRate_mol_s = 0;
     this.holdup_m3 = 0;
     this.surfaceLift_m = 0;
   }

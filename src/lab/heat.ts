@@ -195,9 +195,15 @@ export class ContainerHeat {
     return n;
   }
 
-  /** After a restore: the wetted area is worked out afresh (its cache was of the level before the restore). */
+  /**
+   * After a restore, before its solve: the wetted area is worked out afresh (its cache was of the
+   * level before the restore), and the temperature's fixed point starts from the room's, so the
+   * restored temperature depends on the restored tracers alone and not on the run before.
+   */
   restart(): void {
     this.areaLevel = Number.NaN;
+    this.temperature_C = ROOM_TEMPERATURE_C;
+    this.solvedAt_C = ROOM_TEMPERATURE_C;
   }
 
   /** Adds `q` J of heat to the liquid from outside (counted as sourced); its temperature follows at once. */
