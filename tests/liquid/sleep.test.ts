@@ -179,8 +179,8 @@ describe('sleeping glasses', () => {
     expect(workSum(awake) - a0).toBeGreaterThan(600 * 2);
   });
 
+  // each acts at once: the glass is stepped in the very next step
   const causes: [string, (w: LiquidWorld) => void, 0 | 1][] = [
-    ['a drop landing in it', (w) => w.emit(_p.set(0.004, 0.09, -0.003), _v.set(0, -0.5, 0), 0.05e-6, [1, 0, 0]), 0],
     ['a pose change', (w) => w.setPose('A', _p.set(0.001, 0, 0), new Quat()), 0],
     ['the rod dipped in it', (w) => w.setPose('rod', _p.set(0.01, 0.01, 0), new Quat()), 0],
     ['liquid transferred out', (w) => w.transfer('A', 'B', 1e-6), 0],
@@ -195,35 +195,47 @@ describe('sleeping glasses', () => {
     it(`wakes the step of ${name}`, () => {
       const w = bench(true);
       untilAsleep(w);
-      expect(w.containers[glass].asleep).toBe(true);
+      const c = w.containers[glass];
+      run(w, 10);
+      expect(c.asleep).toBe(true);
       const steps0 = w.work.containerSteps;
       touch(w);
-      // a drop falls a few steps before it lands: it wakes the glass the step it arrives
-      for (let i = 0; i < 30 && w.work.containerSteps === steps0; i++) w.step();
+      w.step();
+      // stepped (it sleeps again only after SLEEP_AFTER_STEPS steps at rest)
+      expect(c.asleep).toBe(false);
       expect(w.work.containerSteps).toBeGreaterThan(steps0);
-      const c = w.containers[glass];
-      expect(c.asleep || c.quietSteps < 3).toBe(true);
     });
   }
 
-  it('a drop wakes its glass in the step it lands, and only then', () => {
-    const w = bench(true);
-    untilAsleep(w);
-    const ref = bench(false);
-    untilAsleep(ref, 0);
-    const a = w.containers[0];
-    w.emit(_p.set(0.004, 0.09, -0.003), _v.set(0, -0.5, 0), 0.05e-6, [1, 0, 0]);
-    let landed = -1;
-    for (let i = 0; i < 60 && landed < 0; i++) {
-      const v0 = a.volume;
-      w.step();
-      if (a.volume !== v0) landed = i;
-      else expect(a.asleep).toBe(true);
-    }
-    expect(landed).toBeGreaterThan(0);
-    expect(a.asleep).toBe(false);
-    expect(a.surface.sleeping).toBe(false);
-  });
+  // liquid that falls into a glass wakes it in the step it arrives, and not before
+  const arrivals: [string, (w: LiquidWorld) => void][] = [
+    ['a drop', (w) => w.emit(_p.set(0.004, 0.09, -0.003), _v.set(0, -0.5, 0), 0.05e-6, [1, 0, 0])],
+    [
+      'a stream from a tap',
+      (w) => {
+        w.addFaucet({ id: 'tap', position: new Vec3(0.01, 0.2, 0), flow: 5e-6 });
+        w.setFaucet('tap', true);
+      },
+    ],
+  ];
+  for (const [name, start] of arrivals) {
+    it(`${name} wakes its glass in the step it lands, and only then`, () => {
+      const w = bench(true);
+      untilAsleep(w);
+      const a = w.containers[0];
+      start(w);
+      let landed = -1;
+      for (let i = 0; i < 120 && landed < 0; i++) {
+        const v0 = a.volume;
+        w.step();
+        if (a.volume !== v0) landed = i;
+        else expect(a.asleep).toBe(true);
+      }
+      expect(landed).toBeGreaterThan(0);
+      expect(a.asleep).toBe(false);
+      expect(a.surface.sleeping).toBe(false);
+    });
+  }
 
   it('ice resting in a glass keeps melting when the lab warms the liquid, as it does without sleeping', () => {
     const worlds = [true, false].map((sleep) => {
