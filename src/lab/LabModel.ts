@@ -98,6 +98,7 @@ export class LabModel {
   private readonly codecsByOp = new Map<string, OpCodec>();
   private readonly codecsByCode = new Map<number, OpCodec>();
   private readonly posers: Apparatus[] = [];
+  private readonly poseReaders: Apparatus[] = [];
   private readonly phases: Record<StepPhase, (() => void)[]> = { 'before-world': [], 'after-world': [], 'after-chemistry': [] };
   private readonly clock: FixedStepClock;
   private readonly initial: LabSnapshot;
@@ -157,6 +158,7 @@ export class LabModel {
       this.phases[phase].push(f);
     }
     if (part.pose) this.posers.push(part);
+    if (part.poseOf) this.poseReaders.push(part);
   }
 
   /** A kind's part of this bench, by the kind's name (its registry line); throws for a kind the bench is not built with. */
@@ -200,11 +202,11 @@ export class LabModel {
 
   private applyPose(o: PoseOp): boolean {
     if (typeof o.id !== 'string' || !isNumbers(o.position, 3) || !isNumbers(o.orientation, 4)) return false;
-    const [x, y, z] = o.position;
-    const [qx, qy, qz, qw] = o.orientation;
-    const p = _p.set(x, y, z);
-    if (!p.isFinite() || !Number.isFinite(qx + qy + qz + qw)) return false;
-    const q = _q.set(qx, qy, qz, qw);
+    const a = o.position;
+    const b = o.orientation;
+    const p = _p.set(a[0], a[1], a[2]);
+    if (!p.isFinite() || !Number.isFinite(b[0] + b[1] + b[2] + b[3])) return false;
+    const q = _q.set(b[0], b[1], b[2], b[3]);
     for (const part of this.posers) if (part.pose!(o.id, p, q)) return true;
     if (!this.world.hasObject(o.id)) return false;
     this.world.setPose(o.id, p, q);
@@ -456,7 +458,7 @@ export class LabModel {
 
   /** The pose of any object the model holds, into `position` and `orientation`; false for an unknown id. */
   poseOf(id: string, position: Vec3, orientation: Quat): boolean {
-    for (const part of this.parts.values()) if (part.poseOf?.(id, position, orientation)) return true;
+    for (const part of this.poseReaders) if (part.poseOf!(id, position, orientation)) return true;
     if (this.world.hasContainer(id)) {
       const c = this.world.container(id);
       position.copy(c.position);
