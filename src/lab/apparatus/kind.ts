@@ -66,7 +66,7 @@ export interface Apparatus {
 }
 
 export interface ApparatusKind<A extends Apparatus = Apparatus> {
-  /** the kind's name: its folder, its registry line, the key of LabModel.apparatus() */
+  /** the kind's name: the key of LabModel.apparatus() (the folder may be singular: burette/ holds `burettes`) */
   readonly name: string;
   /** how its ops are written to the action log */
   readonly codecs?: readonly OpCodec[];
