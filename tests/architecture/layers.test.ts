@@ -186,3 +186,44 @@ describe('src/app has no import circle', () => {
     expect(importsIn("import type { Lab } from './Lab';\nexport type { X } from './x';\nconst m = import('./testHook');")).toEqual(['./Lab', './x', './testHook']);
   });
 });
+
+/** The modules a source text loads with the page: static imports and re-exports that survive
+ * compilation (not `import type`/`export type`, not import('…')), side-effect imports included. */
+function loadedWith(text: string): string[] {
+  return [...text.matchAll(/(?:^|[;\n])\s*(import|export)\s+(?!type\s)(?:[^'"`;]*?from\s*)?['"]([^'"]+)['"]/g)].map((m) => m[2]);
+}
+
+/** Every file of src the entry loads before any import() runs. */
+function firstLoad(entry: string): Set<string> {
+  const seen = new Set<string>();
+  const visit = (f: string): void => {
+    if (seen.has(f)) return;
+    seen.add(f);
+    for (const s of loadedWith(code(f))) {
+      const t = s.startsWith('.') ? resolve(f, s) : null;
+      if (t) visit(t);
+    }
+  };
+  visit(entry);
+  return new Set([...seen].map((f) => relative(SRC, f)));
+}
+
+describe('test-only code is not in the first load', () => {
+  const TEST_ONLY = [join('app', 'testHook.ts'), join('app', 'accessHook.ts'), ...files(join(SRC, 'app', 'fuzz')).map((f) => relative(SRC, f))];
+
+  it('the lab page loads the test hooks and the fuzzers only through import()', () => {
+    const main = join(SRC, 'app', 'main.ts');
+    const loaded = firstLoad(main);
+    // the closure is the real one: it reaches the composition root, the lab and the view
+    for (const f of [join('app', 'labApp.ts'), join('app', 'Lab.ts'), join('view', 'LabView.ts')]) expect(loaded).toContain(f);
+    expect(TEST_ONLY.filter((f) => loaded.has(f))).toEqual([]);
+    // and they are still loaded when asked
+    const lazy = importsIn(code(main)).filter((s) => !loadedWith(code(main)).includes(s));
+    expect(lazy).toEqual(expect.arrayContaining(['./testHook', './fuzz/index', './fuzz/listenerCount']));
+  });
+
+  it('the first-load reader follows static and side-effect imports, not type-only ones or import()', () => {
+    const text = "import './style.css';\nimport { a } from './a';\nimport type { B } from './b';\nexport { c } from './c';\nexport type { D } from './d';\nconst e = import('./e');\nimport {\n  f,\n} from './f';";
+    expect(loadedWith(text)).toEqual(['./style.css', './a', './c', './f']);
+  });
+});
