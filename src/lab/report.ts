@@ -70,7 +70,7 @@ export function labReport(world: LiquidWorld, chemistry: LabChemistry, instrumen
     const id = cc.container.id;
     const { color_linear: rgb, ...chem } = cc.report();
     const balance_g = balanceReading(glassMass(cc.container.shape) + liquidMass(cc.container.volume, cc.amounts()));
-    const gas = cc.kinetics && cc.kinetics.gas_mol.length ? cc.kinetics.report() : null;
+    const gas = cc.kinetics?.gas_mol.length ? cc.kinetics.report() : null;
     containers[id] = { ...r.containers[id], ...chem, color: linearToHex(rgb[0], rgb[1], rgb[2]), balance_g, ...gas };
     if (isFunnel(cc.container.shape)) containers[id].stands_in = funnelStandsIn(cc.container, world.containers);
   }
