@@ -100,6 +100,8 @@ export class SurfaceLattice {
   private readonly lo: Float64Array;
   private readonly hi: Float64Array;
   private readonly meanScratch: Float64Array;
+  /** k·n3 of each live channel, for the current step */
+  private readonly liveOff: Int32Array;
   /** sub-steps taken by the last step() / advect() */
   lastSubsteps = 0;
   lastAdvectSubsteps = 0;
@@ -143,6 +145,7 @@ export class SurfaceLattice {
     this.lo = new Float64Array(K).fill(Number.POSITIVE_INFINITY);
     this.hi = new Float64Array(K).fill(Number.NEGATIVE_INFINITY);
     this.meanScratch = new Float64Array(K);
+    this.liveOff = new Int32Array(K);
     for (let i = 0; i < n2; i++) this.mask[i] = o.mask === undefined || o.mask[i] ? 1 : 0;
     this.rebuild();
   }
@@ -299,31 +302,46 @@ export class SurfaceLattice {
     const lx = (lx0 / n) * scale;
     const lz = (lz0 / n) * scale;
     const ly = (ly0 / n) * scale;
+    const live = this.liveOffsets();
     for (let s = 0; s < n; s++) {
-      this.diffuseField(this.p, this.pNext, 0, lx, lz, ly);
-      for (let k = 0; k < this.channels; k++) if (this.isLive(k)) this.diffuseField(this.q, this.qNext, k * this.n3, lx, lz, ly);
+      this.diffuse(live, lx, lz, ly);
       this.swap();
     }
     this.lastSubsteps = n;
   }
 
-  private diffuseField(src: Float64Array, dst: Float64Array, off: number, lx: number, lz: number, ly: number): void {
-    const { active, nbr, n2 } = this;
+  /** The offsets k·n3 of the live channels into liveOff; returns how many. */
+  private liveOffsets(): number {
+    let n = 0;
+    for (let k = 0; k < this.channels; k++) if (this.isLive(k)) this.liveOff[n++] = k * this.n3;
+    return n;
+  }
+
+  /** One FTCS sub-step of P and the live Q channels (`live` offsets in liveOff), a cell at a
+   * time so that its neighbour indices are read once for all fields; each field's value is the
+   * same expression, so the result does not depend on how the fields are interleaved. */
+  private diffuse(live: number, lx: number, lz: number, ly: number): void {
+    const { active, nbr, n2, p, q, pNext, qNext, liveOff } = this;
     const count = this.activeCount;
     const last = this.layers - 1;
     for (let l = 0; l <= last; l++) {
-      const o = off + n2 * l;
+      const o = n2 * l;
       // mirrored top and bottom: the missing neighbour is the cell itself
       const up = l > 0 ? -n2 : 0;
       const dn = l < last ? n2 : 0;
       for (let a = 0, b = 0; a < count; a++, b += 4) {
         const j = o + active[a];
-        const c = src[j];
-        dst[j] =
-          c +
-          lx * (src[o + nbr[b]] + src[o + nbr[b + 1]] - 2 * c) +
-          lz * (src[o + nbr[b + 2]] + src[o + nbr[b + 3]] - 2 * c) +
-          ly * (src[j + up] + src[j + dn] - 2 * c);
+        const e = o + nbr[b];
+        const w = o + nbr[b + 1];
+        const nn = o + nbr[b + 2];
+        const so = o + nbr[b + 3];
+        const c = p[j];
+        pNext[j] = c + lx * (p[e] + p[w] - 2 * c) + lz * (p[nn] + p[so] - 2 * c) + ly * (p[j + up] + p[j + dn] - 2 * c);
+        for (let f = 0; f < live; f++) {
+          const k = liveOff[f];
+          const ck = q[k + j];
+          qNext[k + j] = ck + lx * (q[k + e] + q[k + w] - 2 * ck) + lz * (q[k + nn] + q[k + so] - 2 * ck) + ly * (q[k + j + up] + q[k + j + dn] - 2 * ck);
+        }
       }
     }
   }
@@ -369,9 +387,9 @@ export class SurfaceLattice {
     const kz = sub / this.cellZ;
     for (let f = 0; f < this.xFaceCount; f++) cFx[f] *= kx;
     for (let f = 0; f < this.zFaceCount; f++) cFz[f] *= kz;
+    const live = this.liveOffsets();
     for (let s = 0; s < n; s++) {
-      this.advectField(this.p, this.pNext, 0);
-      for (let k = 0; k < this.channels; k++) if (this.isLive(k)) this.advectField(this.q, this.qNext, k * this.n3);
+      this.advectAll(live);
       this.swap();
     }
     this.lastAdvectSubsteps = n;
@@ -391,27 +409,48 @@ export class SurfaceLattice {
     this.advectFaces(u, w, dt);
   }
 
-  private advectField(src: Float64Array, dst: Float64Array, off: number): void {
-    const { n2, layers, nx, active, xFaces, zFaces, cFx, cFz } = this;
+  /** One donor-cell sub-step of P and the live Q channels: each face's upwind cell is chosen
+   * once for all fields; every cell of every field receives the same additions in the same
+   * order (its copy, then its x-faces, then its z-faces) as a field-at-a-time pass would. */
+  private advectAll(live: number): void {
+    const { n2, layers, nx, active, xFaces, zFaces, cFx, cFz, p, q, pNext, qNext, liveOff } = this;
     const count = this.activeCount;
     const fx = this.xFaceCount;
     const fz = this.zFaceCount;
     for (let l = 0; l < layers; l++) {
-      const o = off + n2 * l;
-      for (let a = 0; a < count; a++) dst[o + active[a]] = src[o + active[a]];
+      const o = n2 * l;
+      for (let a = 0; a < count; a++) {
+        const j = o + active[a];
+        pNext[j] = p[j];
+        for (let f = 0; f < live; f++) qNext[liveOff[f] + j] = q[liveOff[f] + j];
+      }
       for (let f = 0; f < fx; f++) {
         const i = o + xFaces[f];
         const c = cFx[f];
-        const flux = c > 0 ? c * src[i] : c * src[i + 1];
-        dst[i] -= flux;
-        dst[i + 1] += flux;
+        const d = c > 0 ? i : i + 1;
+        const flux = c * p[d];
+        pNext[i] -= flux;
+        pNext[i + 1] += flux;
+        for (let g = 0; g < live; g++) {
+          const k = liveOff[g];
+          const fk = c * q[k + d];
+          qNext[k + i] -= fk;
+          qNext[k + i + 1] += fk;
+        }
       }
       for (let f = 0; f < fz; f++) {
         const i = o + zFaces[f];
         const c = cFz[f];
-        const flux = c > 0 ? c * src[i] : c * src[i + nx];
-        dst[i] -= flux;
-        dst[i + nx] += flux;
+        const d = c > 0 ? i : i + nx;
+        const flux = c * p[d];
+        pNext[i] -= flux;
+        pNext[i + nx] += flux;
+        for (let g = 0; g < live; g++) {
+          const k = liveOff[g];
+          const fk = c * q[k + d];
+          qNext[k + i] -= fk;
+          qNext[k + i + nx] += fk;
+        }
       }
     }
   }

@@ -9,6 +9,7 @@
 // changes, w is shifted in both time levels so the true surface stays continuous and then
 // oscillates about the new equilibrium. Units: metres, seconds.
 
+import { buildNeighbourTables } from '../colour/lattice-tables';
 import * as pm from '../math/portable';
 
 export const CFL_SQ_TARGET = 0.3;
@@ -33,14 +34,20 @@ export class Heightfield {
   /** cell-centre coordinates, m */
   readonly xs: Float64Array;
   readonly zs: Float64Array;
-  /** the wave deviation w and its previous time level */
-  readonly w: Float64Array;
-  readonly wPrev: Float64Array;
+  /** three buffers that take turns as w, w⁻ and the sub-step's output (see step) */
+  private cur: Float64Array;
+  private prev: Float64Array;
   /** composed output: w + z_eq + (extra fields added by the vortex), m, relative to the mean plane */
   readonly heights: Float64Array;
   /** an additive field (the vortex dip and spiral waves) written by the container each step */
   readonly extra: Float64Array;
-  private readonly next: Float64Array;
+  private next: Float64Array;
+  /** the active cells in row-major order and their E, W, N, S neighbours (the cell itself
+   * across a wall: the mirror), rebuilt with the mask, so a sub-step visits open cells only */
+  private readonly act: Int32Array;
+  private readonly nbr: Int32Array;
+  private readonly xFaces: Int32Array;
+  private readonly zFaces: Int32Array;
   activeCount = 0;
   /** radius of the active disc, m */
   radius = 0;
@@ -66,11 +73,15 @@ export class Heightfield {
     this.cell = (2 * halfWidth) / n;
     const N = n * n;
     this.mask = new Uint8Array(N);
-    this.w = new Float64Array(N);
-    this.wPrev = new Float64Array(N);
+    this.cur = new Float64Array(N);
+    this.prev = new Float64Array(N);
     this.heights = new Float64Array(N);
     this.extra = new Float64Array(N);
     this.next = new Float64Array(N);
+    this.act = new Int32Array(N);
+    this.nbr = new Int32Array(4 * N);
+    this.xFaces = new Int32Array(N);
+    this.zFaces = new Int32Array(N);
     this.xs = new Float64Array(n);
     this.zs = new Float64Array(n);
     for (let i = 0; i < n; i++) {
@@ -79,11 +90,21 @@ export class Heightfield {
     }
   }
 
+  /** the wave deviation w, m (the array changes with each step: re-read it) */
+  get w(): Float64Array {
+    return this.cur;
+  }
+
+  /** w at the previous time level, m (re-read it after a step) */
+  get wPrev(): Float64Array {
+    return this.prev;
+  }
+
   /** Re-masks the grid for a surface disc of radius r; waves on cells that close are dropped. */
   setRadius(r: number): void {
     if (Math.abs(r - this.radius) < this.cell * 0.05 && this.activeCount > 0) return;
     this.radius = r;
-    const { nx, nz, xs, zs, mask, w, wPrev } = this;
+    const { nx, nz, xs, zs, mask, w, wPrev, next } = this;
     let count = 0;
     const r2 = r * r;
     for (let iz = 0; iz < nz; iz++) {
@@ -93,6 +114,7 @@ export class Heightfield {
         if (!on) {
           w[i] = 0;
           wPrev[i] = 0;
+          next[i] = 0; // it becomes w in a later sub-step: a cell that opens again starts still
         }
         mask[i] = on;
         count += on;
@@ -105,6 +127,7 @@ export class Heightfield {
       count = 1;
     }
     this.activeCount = count;
+    buildNeighbourTables(mask, nx, nz, this.act, this.nbr, this.xFaces, this.zFaces);
     this.removeMean();
   }
 
@@ -171,7 +194,7 @@ export class Heightfield {
       const h = this.lastCapped ? (d * Math.sqrt(CFL_SQ_TARGET)) / v : dt / subs;
       const c2 = pm.pow((v * h) / d, 2);
       const damp = pm.exp(-h / Math.max(1e-3, this.dampingTime));
-      for (let s = 0; s < subs; s++) this.substep(c2, damp);
+      this.substeps(subs, c2, damp);
       // Falling asleep is checked every few steps (the energy is a full pass over the grid).
       if (++this.sinceEnergy >= ENERGY_CHECK_STEPS) {
         this.sinceEnergy = 0;
@@ -185,33 +208,49 @@ export class Heightfield {
     this.compose();
   }
 
-  private substep(c2: number, damp: number): void {
-    const { nx, nz, mask, w, wPrev, next } = this;
+  /**
+   * `subs` leapfrog sub-steps. Each sub-step's output has the mean over the active cells taken
+   * out of both time levels (w⁻ ← w − mean, w ← z⁺ − mean). Instead of a pass that writes
+   * those, the buffers rotate and the shifts are applied where the values are read, in the
+   * same order, so every value is the same double as with the pass: w is the buffer minus its
+   * mean (mc), w⁻ the buffer minus its mean then minus the next one (mp, then mc). The last
+   * shifts are written once at the end.
+   */
+  private substeps(subs: number, c2: number, damp: number): void {
+    const { act, nbr } = this;
+    const count = this.activeCount;
     const lim = this.limit;
-    let sum = 0;
-    for (let iz = 0; iz < nz; iz++) {
-      const row = nx * iz;
-      for (let ix = 0; ix < nx; ix++) {
-        const i = row + ix;
-        if (!mask[i]) continue;
-        const zc = w[i];
-        const e = ix + 1 < nx && mask[i + 1] ? w[i + 1] : zc;
-        const wv = ix > 0 && mask[i - 1] ? w[i - 1] : zc;
-        const n = iz + 1 < nz && mask[i + nx] ? w[i + nx] : zc;
-        const so = iz > 0 && mask[i - nx] ? w[i - nx] : zc;
-        let z = zc + damp * (zc - wPrev[i]) + c2 * (e + wv + n + so - 4 * zc);
+    let mp = 0;
+    let mc = 0;
+    for (let s = 0; s < subs; s++) {
+      const w = this.cur;
+      const wPrev = this.prev;
+      const next = this.next;
+      let sum = 0;
+      for (let a = 0, b = 0; a < count; a++, b += 4) {
+        const i = act[a];
+        const zc = w[i] - mc;
+        const zp = wPrev[i] - mp - mc;
+        let z = zc + damp * (zc - zp) + c2 * (w[nbr[b]] - mc + (w[nbr[b + 1]] - mc) + (w[nbr[b + 2]] - mc) + (w[nbr[b + 3]] - mc) - 4 * zc);
         if (z > lim) z = lim;
         else if (z < -lim) z = -lim;
         else if (Number.isNaN(z)) z = 0;
         next[i] = z;
         sum += z;
       }
+      const mean = sum / count;
+      this.next = wPrev;
+      this.prev = w;
+      this.cur = next;
+      mp = mc;
+      mc = mean;
     }
-    const mean = sum / this.activeCount;
-    for (let i = 0; i < w.length; i++) {
-      if (!mask[i]) continue;
-      wPrev[i] = w[i] - mean;
-      w[i] = next[i] - mean;
+    const w = this.cur;
+    const wPrev = this.prev;
+    for (let a = 0; a < count; a++) {
+      const i = act[a];
+      wPrev[i] = wPrev[i] - mp - mc;
+      w[i] = w[i] - mc;
     }
   }
 
@@ -252,10 +291,10 @@ export class Heightfield {
 
   /** A discrete wave energy: kinetic (z − z⁻)² plus potential gradient terms, m². */
   energy(): number {
-    const { mask, w, wPrev } = this;
+    const { act, w, wPrev } = this;
     let e = 0;
-    for (let i = 0; i < w.length; i++) {
-      if (!mask[i]) continue;
+    for (let a = 0; a < this.activeCount; a++) {
+      const i = act[a];
       const dv = w[i] - wPrev[i];
       e += dv * dv + w[i] * w[i] * 1e-3;
     }
