@@ -1,9 +1,9 @@
-// The lesson's user interface on the live lab (issue 6): the one LessonSession
+// The lesson's user interface on the live lab: the one LessonSession
 // (src/lesson/LessonSession.ts) samples the lab model and checks the steps; this shows it. On
 // desktop the side panel holds the lesson panel (or the lesson picker), the notebook with its
 // live titration curve, and the language switcher; in VR the LessonBoard behind the bench shows
 // the step and hints, and a controller ray on its buttons asks for a hint or hands in.
-// "Start again" asks first, then resets in the page (issue 14): the bench (LabModel.reset),
+// "Start again" asks first, then resets in the page: the bench (LabModel.reset),
 // the lesson's progress and notebook, and — through the autosaves, which save the fresh start —
 // the lesson's saved state; no reload, so no old save can come back.
 

@@ -1,4 +1,4 @@
-// Accessibility on the running lab (issue 15), wired in one place: the bench's parallel DOM
+// Accessibility on the running lab, wired in one place: the bench's parallel DOM
 // (src/ui/BenchList.ts) with the keyboard input behind it (src/input/KeyboardInput.ts), the
 // focus ring on the 3-D object, the polite live region fed by the ReportWatcher (what the
 // report says changed) and by each drop, the scene summary on demand (the Describe button),
@@ -180,7 +180,7 @@ export class Access implements AccessPart {
     const t = this.lab.i18n.t;
     const c = this.report?.containers[id];
     let s = c ? containerState(g.name, c, t) : g.name;
-    // a funnel standing in a burette's top (issue 13); a solid's place, melt and copper (issue 17)
+    // a funnel standing in a burette's top; a solid's place, melt and copper
     if (c?.stands_in) s += t('a11y.separator') + t('a11y.standsIn', { target: this.lab.nameOf(c.stands_in) });
     const body = g.kind === 'solid' ? this.report?.solids[id] : undefined;
     const bs = body ? solidState(body, t, (x) => this.lab.nameOf(x)) : '';

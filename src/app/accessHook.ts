@@ -1,4 +1,4 @@
-// window.meniscusAccess: a read-only hook for the accessibility tests (issue 15), beside
+// window.meniscusAccess: a read-only hook for the accessibility tests, beside
 // window.meniscus (src/app/testHook.ts): the waves a glass's surface mesh draws against the
 // model's, the high-contrast outlines shown, and the VR preferences panel's state and button
 // points. Every getter returns plain JSON; nothing here writes the model or the preferences.

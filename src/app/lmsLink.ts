@@ -1,4 +1,4 @@
-// What the app needs from a learning platform once it is launched (issue 14), whichever it is:
+// What the app needs from a learning platform once it is launched, whichever it is:
 // the learner's seed and language, the pass mark, the progress the LMS kept, and hooks for the
 // lesson's life (connect, "Start again", leaving the page, exit). Types only: the plain lab
 // imports nothing of the LMS layer (src/app/lms, src/lms), which main.ts loads with import().

@@ -34,7 +34,7 @@ export interface MeniscusHook {
   clientOf(x: number, y: number, z: number): { x: number; y: number };
   /** the XR hands: handedness, grip position in the scene (m) and what each holds */
   xrHands(): { handedness: string; position: { x: number; y: number; z: number }; reach: { x: number; y: number; z: number }; held: string | null; turning: string | null }[];
-  /** the glassware's tools (issue 13): each stopcock's opening, drops and handle (scene m), each
+  /** the glassware's tools: each stopcock's opening, drops and handle (scene m), each
    * pipette's filler mode, and what the XR tools did (turns by stick, trigger, twist; filler presses, inversions) */
   tools(): {
     stopcocks: Record<string, { open: number; drops: number; handle: { x: number; y: number; z: number } | null }>;
@@ -59,7 +59,7 @@ export interface MeniscusHook {
     points: { x: number; y: number; z: number; cx: number; cy: number; r: number; origin: number }[];
   };
   xrPresenting(): boolean;
-  /** the liquid outside the glass (issue 17): per glass its film (mL, the strongest texel 0..1, the hanging drops drawn, the client pixels of its thickest cells, h in µm) and its inner film above the liquid (mL, strongest texel, drawn); the puddle's wet cells (model x, z, client pixels, wetness 0..1); the towel. `showFilms` false hides the films' sleeves (a pixel check's reference), true shows them again */
+  /** the liquid outside the glass: per glass its film (mL, the strongest texel 0..1, the hanging drops drawn, the client pixels of its thickest cells, h in µm) and its inner film above the liquid (mL, strongest texel, drawn); the puddle's wet cells (model x, z, client pixels, wetness 0..1); the towel. `showFilms` false hides the films' sleeves (a pixel check's reference), true shows them again */
   wet(showFilms?: boolean): {
     films: Record<string, { film_mL: number; peak: number; drops: number; cells: { cx: number; cy: number; h_um: number }[]; inner: { film_mL: number; peak: number; drawn: boolean } | null }>;
     puddle: { mL: number; cells: { x: number; z: number; cx: number; cy: number; wet: number }[] };
@@ -67,7 +67,7 @@ export interface MeniscusHook {
   };
   /** the quality level in effect, whether it is chosen automatically, the last frame's draw calls and triangles, the shader programs made so far, the IBL and liquid refraction */
   quality(): { level: string; auto: boolean; draw_calls: number; triangles: number; programs: number; environment: boolean; refraction: boolean };
-  /** VR presence (issue 12): models loaded, rays shown, haptic pulses requested, turns and
+  /** VR presence: models loaded, rays shown, haptic pulses requested, turns and
    * recentrings, the bench height the learner sees (m above their floor), the viewer's scene
    * position, and every grabbable's grab point (scene m) */
   xrPresence(): {

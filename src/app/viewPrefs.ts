@@ -1,4 +1,4 @@
-// The learner's comfort preferences in the 3-D view (issue 15), followed from the preferences
+// The learner's comfort preferences in the 3-D view, followed from the preferences
 // store: reduced motion draws calmer waves (src/view/viewComfort.ts scales the surface meshes'
 // displacement; the model's heightfield is unchanged) — the desktop camera has no easing to
 // turn off (it moves with the pointer at once) and the VR turn is a snap; high contrast shows

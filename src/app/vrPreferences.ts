@@ -1,4 +1,4 @@
-// The preferences inside a VR session (issue 15): a small "Preferences" sign over the back
+// The preferences inside a VR session: a small "Preferences" sign over the back
 // left of the bench opens a panel above it, left of the lesson board, both canvas planes a controller ray
 // points at (src/view/ButtonBoard.ts). The panel has the language (each press the next:
 // automatic, 日本語, English), sound on/off and its volume (down/up by 10%), seated mode, the

@@ -2,7 +2,7 @@
 // object in reach; it then follows the controller's pose rigidly, so turning the wrist tilts
 // and pours. The trigger (select) squeezes a dropper or the wash bottle. Handedness comes
 // from each controller's `connected` event (getController(0) is not always the left one).
-// Presence (issue 12): the controller and hand models load when a session starts
+// Presence: the controller and hand models load when a session starts
 // (view/XRModels), each controller casts a ray with a reticle (view/XRRay), grabs, set-downs
 // and drops pulse the controller (haptics.ts), and XRComfort turns, recentres and fits the
 // bench height (seated mode) from the preferences the app hands in (ComfortSource).
@@ -66,7 +66,7 @@ export class XRInput {
   private targets: Object3D[] = [];
   /** the grabbable each controller's ray points at now (its pickId), for the seated distance grab */
   private readonly pointed: (string | null)[] = [null, null];
-  /** the burettes' stopcocks and the pipettes' fillers by controller and hand (issue 13; set by the app) */
+  /** the burettes' stopcocks and the pipettes' fillers by controller and hand (set by the app) */
   tools: XRTools | null = null;
   private lastUpdate = 0;
   /** pulses requested, by kind (for tests) */

@@ -1,8 +1,8 @@
 // The chemistry of a whole LiquidWorld whose tracers 3.. are primary volumes (primaries.ts):
 // one ContainerChemistry per container, set as that container's CellColourer so that the
 // lattices' colours, the report's colour and the view follow the chemistry. Step it after
-// each world step (the world itself stays chemistry-agnostic). With slow processes (issue 16,
-// rate-channels.ts) each container also gets a ContainerKinetics, and the delivery tubes
+// each world step (the world itself stays chemistry-agnostic). With slow processes
+// (rate-channels.ts) each container also gets a ContainerKinetics, and the delivery tubes
 // (gas_to) lead the gas one container releases into another liquid, where it dissolves.
 // Units: SI, mol.
 
@@ -23,7 +23,7 @@ export class LabChemistry {
   private readonly drift: Float64Array;
   /** delivery tubes: the gas released by `from` is led into `into` (gas_to), by from's container index */
   private readonly tubes: (ContainerChemistry | null)[] = [];
-  /** the bench's puddle, each wet cell a well-mixed pseudo-container (issue 17, puddle-chemistry.ts) */
+  /** the bench's puddle, each wet cell a well-mixed pseudo-container (puddle-chemistry.ts) */
   readonly puddle: PuddleChemistry;
 
   constructor(

@@ -15,15 +15,15 @@ export interface LabSnapshot {
   bench: string;
   savedAt: string;
   world: WorldSnapshot;
-  /** the burettes' stopcocks (issue 13): opening, the hanging drop (m³, part of the burette's volume), drops fallen; absent on a bench without burettes */
+  /** the burettes' stopcocks: opening, the hanging drop (m³, part of the burette's volume), drops fallen; absent on a bench without burettes */
   stopcocks?: Record<string, { open: number; pendant: number; drops: number }>;
-  /** the instruments (issue 13): probes' glasses and tips, electrodes, calibrations, the last strips; absent on a bench without instruments */
+  /** the instruments: probes' glasses and tips, electrodes, calibrations, the last strips; absent on a bench without instruments */
   instruments?: InstrumentsSnapshot;
-  /** each glass's gas accounts (issue 16): per gas, [mol in the air above it, mol it released in all]; absent on a bench whose liquids release no gas */
+  /** each glass's gas accounts: per gas, [mol in the air above it, mol it released in all]; absent on a bench whose liquids release no gas */
   gas?: Record<string, Record<string, [number, number]>>;
-  /** the hot plates' stirrers, rpm (issue 17); absent on a bench without plates */
+  /** the hot plates' stirrers, rpm; absent on a bench without plates */
   stirrers?: Record<string, number>;
-  /** the hot plates' heaters (issue 16): setting (null: off) and the top's temperature, °C; absent on a bench without plates */
+  /** the hot plates' heaters: setting (null: off) and the top's temperature, °C; absent on a bench without plates */
   hotplates?: Record<string, { set_C: number | null; surface_C: number }>;
 }
 

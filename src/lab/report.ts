@@ -1,9 +1,9 @@
-// The lab's report (issue 10): one declared type for everything a run reports — per container
+// The lab's report: one declared type for everything a run reports — per container
 // the liquid (volume, level, capacity, tilt, waves), its colour mixing and vortex (the liquid
-// layer's ContainerReport) and its chemistry (issue 5); the totals and the diagnostics. The
+// layer's ContainerReport) and its chemistry; the totals and the diagnostics. The
 // CLI's JSON, the lesson checks and the browser's test hook all read this type, so renaming a
 // field breaks the build, not a lesson at run time. Units at the edge: mL, mm, degrees, mg,
-// mol/L, sRGB hex; the instruments (issue 13) in pH, °C and g.
+// mol/L, sRGB hex; the instruments in pH, °C and g.
 
 import type { SolveStatus } from '../chem/index';
 import { linearToHex } from '../liquid/math/srgb';
@@ -18,7 +18,7 @@ import type { GasReport } from './container-kinetics';
 import { type SolidReport, solidsReport } from './solids-lab';
 import { funnelStandsIn, isFunnel } from './funnel';
 
-/** A container's chemistry (issue 5). */
+/** A container's chemistry. */
 export interface ChemistryReport {
   /** null for an empty glass */
   pH: number | null;
@@ -42,21 +42,21 @@ export type LabContainerReport = ContainerReport &
   ChemistryReport & {
     /** an electronic balance under the glass: the glass plus its contents, g to 0.01 (src/lab/instruments/balance.ts, approximate for solutions) */
     balance_g: number;
-    /** a funnel: the glass it stands in (its stem in that glass's mouth), or null (issue 13, funnel.ts); absent for other glass */
+    /** a funnel: the glass it stands in (its stem in that glass's mouth), or null (funnel.ts); absent for other glass */
     stands_in?: string | null;
   } & Partial<GasReport>;
 
 export interface LabReport extends Omit<WorldReport, 'containers'> {
   containers: Record<string, LabContainerReport>;
-  /** the pH meters, thermometers and pH strips (issue 13) */
+  /** the pH meters, thermometers and pH strips */
   instruments: InstrumentsReport;
-  /** the puddle on the bench, mixed as a whole: volume, wetted area, pH, colour (issue 17, puddle-chemistry.ts) */
+  /** the puddle on the bench, mixed as a whole: volume, wetted area, pH, colour (puddle-chemistry.ts) */
   puddle: PuddleReport;
-  /** the hot plates' heaters (issue 16): setting, top temperature, the glasses on each */
+  /** the hot plates' heaters: setting, top temperature, the glasses on each */
   hotplates: Record<string, HotplateReport>;
-  /** the solid bodies: glass, pose, size, mass, wetted area, melt (issue 17, solids-lab.ts) */
+  /** the solid bodies: glass, pose, size, mass, wetted area, melt (solids-lab.ts) */
   solids: Record<string, SolidReport>;
-  /** mol of each gas in the room's air: released by the liquids and not dissolved elsewhere (issue 16; {} when no liquid can release one) */
+  /** mol of each gas in the room's air: released by the liquids and not dissolved elsewhere ({} when no liquid can release one) */
   gas_mol: Record<string, number>;
 }
 

@@ -56,7 +56,7 @@ export class Container {
   /** volume taken out of the glass to become particles this step, m³, and its tracers (0 after the step unless the pool was full) */
   pending = 0;
   /** volume the weir has sent over the rim that is not yet a whole particle, m³: still in the glass
-   * (counted in `volume`), so nothing is "in flight" that is not (issue 11) */
+   * (counted in `volume`), so nothing is "in flight" that is not */
   due = 0;
   readonly pendingTracer: Float64Array;
   readonly surface: Heightfield;

@@ -49,7 +49,7 @@ export const WorldSnapshotSchema = z
             tracer: z.array(finite),
             pending: nonNeg,
             pendingTracer: z.array(finite),
-            /** cumulative outflow, inflow and spilled-from, m³ (absent in saves before issue 11) */
+            /** cumulative outflow, inflow and spilled-from, m³ (absent in saves from before model version 2) */
             flows: z.tuple([nonNeg, nonNeg, nonNeg]).optional(),
           })
           .strict(),
@@ -63,15 +63,15 @@ export const WorldSnapshotSchema = z
         /** x, y, z, vx, vy, vz, vol per particle */
         state: z.array(finite),
         tracer: z.array(finite),
-        /** the container index each particle left (−1: none), absent in saves before issue 11 */
+        /** the container index each particle left (−1: none), absent in saves from before model version 2 */
         origin: z.array(z.number().int().min(-1)).optional(),
       })
       .strict(),
-    /** particles a source released while the pool was full (issue 18): 7 numbers and K concentrations each */
+    /** particles a source released while the pool was full: 7 numbers and K concentrations each */
     queued: z.object({ count: z.number().int().nonnegative(), state: z.array(finite), conc: z.array(finite) }).strict().optional(),
-    /** the wall films, the puddle, its run-off and the towels (issue 17, films/wet-snapshot.ts); absent: a dry bench */
+    /** the wall films, the puddle, its run-off and the towels (films/wet-snapshot.ts); absent: a dry bench */
     wet: WetSnapshotSchema.optional(),
-    /** the solid bodies (issue 17, solids/body.ts: BODY_STATE_LENGTH numbers each); absent on a bench without them */
+    /** the solid bodies (solids/body.ts: BODY_STATE_LENGTH numbers each); absent on a bench without them */
     solids: z.array(z.object({ id: z.string().max(64), state: z.array(finite) }).strict()).max(64).optional(),
   })
   .strict();

@@ -50,7 +50,7 @@ export class ContainerStirring {
   private fieldA = Number.NaN;
   private fieldCells = -1;
   private fieldRadius = -1;
-  /** a stir bar's drive this step (issue 17, solids/): target ω (1/s) and core radius a (m); 0 none */
+  /** a stir bar's drive this step (solids/): target ω (1/s) and core radius a (m); 0 none */
   private barOmega = 0;
   private barA = 0;
 

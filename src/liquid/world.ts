@@ -124,16 +124,16 @@ export class LiquidWorld {
   readonly initialTracer: Float64Array;
   readonly timer = new StepTimer(1024);
   maxSubsteps = 0;
-  /** steps in which a surface or colour lattice hit its sub-step cap and slowed (issue 18) */
+  /** steps in which a surface or colour lattice hit its sub-step cap and slowed */
   cappedSteps = 0;
-  /** particles a source released while the pool was full, waiting for room (issue 18) */
+  /** particles a source released while the pool was full, waiting for room */
   readonly queued: EmitQueue;
   private readonly scratchConc: Float64Array;
   private readonly emitConc: Float64Array;
   /** the wall films, drips, the puddle, its run-off and the towels (films/wet.ts) */
   readonly wet: WetSurfaces;
   private readonly dripSink: DripSink;
-  /** the solid bodies in the liquid: ice, marble chips, zinc granules, stir bars (issue 17, solids/) */
+  /** the solid bodies in the liquid: ice, marble chips, zinc granules, stir bars (solids/) */
   readonly solids: SolidSystem;
   /** the work done so far (tests count it; a still bench adds nothing) */
   readonly work: WorldWork = { containerSteps: 0, waveSubsteps: 0, latticeSteps: 0, filmSubsteps: 0, solidSubsteps: 0 };
@@ -207,7 +207,7 @@ export class LiquidWorld {
   }
 
   /**
-   * Adds a solid body (issue 17). Ice counts in the liquid totals as its water equivalent (its
+   * Adds a solid body. Ice counts in the liquid totals as its water equivalent (its
    * mass as water, with the tracers of `solids.meltConc`, which the caller sets first), so melting
    * conserves them.
    */
@@ -304,7 +304,7 @@ export class LiquidWorld {
   }
 
   /**
-   * Liquid leaving a container through an outlet at its bottom (a burette's stopcock, issue 13):
+   * Liquid leaving a container through an outlet at its bottom (a burette's stopcock):
    * `volume` m³ taken from container `id`, with its tracers, and released as particles of about
    * the world's particle volume at `position` (m) with `velocity` (m/s). Not a source: the liquid
    * moves from the glass into flight, so the totals do not change. Nothing leaves while the
@@ -331,7 +331,7 @@ export class LiquidWorld {
 
   /**
    * Liquid drawn from one container straight into another (a pipette's filler sucking liquid up
-   * through its tip, issue 13): `volume` m³ (at most what `from` holds) with its tracers, into
+   * through its tip): `volume` m³ (at most what `from` holds) with its tracers, into
    * `to` at its axis. Nothing is sourced or lost. Returns the volume moved, m³.
    */
   transfer(fromId: string, toId: string, volume: number): number {
@@ -444,7 +444,7 @@ export class LiquidWorld {
     }
     this.maxSubsteps = Math.max(this.maxSubsteps, maxSub);
     if (capped) this.cappedSteps++;
-    // Time is counted in steps, never accumulated: a run of n steps is at exactly n·dt (issue 11).
+    // Time is counted in steps, never accumulated: a run of n steps is at exactly n·dt.
     this.steps++;
     this.time = this.timeOrigin + (this.steps - this.stepsOrigin) * dt;
     this.timer.record(this.timer.now() - t0);
@@ -476,7 +476,7 @@ export class LiquidWorld {
       const m = this.measure(c, r, _rodScratch);
       if (m.submerged > 0) displaced += ContainerStirring.displaced(r.radius, m.submerged);
     }
-    // the solid bodies' submerged volume, as measured in the last step (issue 17)
+    // the solid bodies' submerged volume, as measured in the last step
     const ci = this.solids.bodies.length ? this.containers.indexOf(c) : -1;
     if (ci >= 0 && ci < this.solids.displaced.length) displaced += this.solids.displaced[ci];
     c.displaced = Math.min(displaced, Math.max(0, c.shape.profile.totalVolume - c.volume));
@@ -569,7 +569,7 @@ export class LiquidWorld {
     const pv = this.particleVolume;
     if (!f.on || !(f.flow > 0)) {
       // Turned off: what the tap ran but had not yet released leaves as one last, smaller
-      // particle, so the tap gave exactly flow × time (issue 11).
+      // particle, so the tap gave exactly flow × time.
       if (f.pending > 0 && !this.particles.full) this.spawnFromFaucet(f, f.pending);
       return;
     }
@@ -597,7 +597,7 @@ export class LiquidWorld {
       const y0 = P.py[i];
       const z0 = P.pz[i];
       // Exact free fall over the step (not symplectic Euler, whose stream falls ½·g·t·dt too far:
-      // the landing point would depend on dt, issue 11).
+      // the landing point would depend on dt).
       P.px[i] += P.vx[i] * dt;
       P.py[i] += P.vy[i] * dt - drop;
       P.pz[i] += P.vz[i] * dt;
@@ -626,7 +626,7 @@ export class LiquidWorld {
       if (gone) continue;
       _prev.set(x0, y0, z0);
       // Liquid that left a glass over its rim never falls back into that glass: its stream
-      // starts at the lip, where a discrete step could otherwise catch it (issue 11).
+      // starts at the lip, where a discrete step could otherwise catch it.
       const from = P.origin[i];
       for (let ci = 0; ci < this.containers.length && !gone; ci++) {
         if (ci !== from) gone = this.collide(this.containers[ci], i);

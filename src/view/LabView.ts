@@ -80,9 +80,9 @@ export class LabView {
   readonly particles: StreamMesh;
   readonly splashes = new Splashes();
   readonly wet: WetPatches | null;
-  /** the liquid on the outside of each glass (issue 17), by container id */
+  /** the liquid on the outside of each glass, by container id */
   readonly films = new Map<string, FilmMesh>();
-  /** the inner-wall films above the liquid (issue 17) */
+  /** the inner-wall films above the liquid */
   readonly innerFilms = new Map<string, FilmMesh>();
   private readonly containerViews: ContainerView[] = [];
   private readonly shadows: ContactShadow[] = [];
@@ -108,7 +108,7 @@ export class LabView {
   private readonly containerMeshes: ContainerMesh[] = [];
   /** the glass whose colour pass is under way, if any */
   private colourBusy: ContainerMesh | null = null;
-  /** volumetric glassware's scales, menisci and stopcocks (issue 13), and the desktop loupe */
+  /** volumetric glassware's scales, menisci and stopcocks, and the desktop loupe */
   readonly volumetric = new Map<string, VolumetricDecor>();
   readonly loupe: Loupe;
   /** the scene behind the liquid, for refraction (high quality, on a screen) */
@@ -277,7 +277,7 @@ export class LabView {
     }
   }
 
-  /** Draws the film on the outside of glass `id` and its hanging drops (issue 17), in the glass's group. */
+  /** Draws the film on the outside of glass `id` and its hanging drops, in the glass's group. */
   addFilm(id: string, film: FilmView, side: 'outer' | 'inner' = 'outer'): FilmMesh | null {
     const m = this.containers.get(id);
     if (!m) return null;
@@ -287,12 +287,12 @@ export class LabView {
     return f;
   }
 
-  /** Draws the model's puddle on the bench (issue 17), in its cells' colours. */
+  /** Draws the model's puddle on the bench, in its cells' colours. */
   attachPuddle(puddle: PuddleView, colours: PuddleColours | null): void {
     this.wet?.attach(puddle, colours);
   }
 
-  /** Draws a burette's stopcock (issue 13); returns its mesh, whose handle the desktop control picks. */
+  /** Draws a burette's stopcock; returns its mesh, whose handle the desktop control picks. */
   addStopcock(view: StopcockView): StopcockMesh | null {
     return this.volumetric.get(view.id)?.addStopcock(view) ?? null;
   }

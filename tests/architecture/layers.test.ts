@@ -1,4 +1,4 @@
-// The layers are guarded (issue 10): the model — src/liquid, src/chem, src/experiment, src/lab —
+// The layers are guarded: the model — src/liquid, src/chem, src/experiment, src/lab —
 // imports nothing from the view, input or app layers, never three.js or IWER, and touches no
 // DOM; nothing outside src/lab and src/liquid writes into the LiquidWorld; and no code anywhere
 // in src replaces a model method on a live instance (the recorder and reset are the model's API).

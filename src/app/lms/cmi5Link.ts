@@ -1,4 +1,4 @@
-// The app launched by a cmi5 LMS (issue 14): the Cmi5Client reads LaunchData and the learner's
+// The app launched by a cmi5 LMS: the Cmi5Client reads LaunchData and the learner's
 // preferences before `initialized` (cmi5 §10, §11); the learner's seed is the registration and
 // the actor, so each learner (and each registration) draws their own unknowns; the pass mark is
 // the LMS's masteryScore; saved progress comes from the AU's State document. Statements queue in

@@ -1,4 +1,4 @@
-// The LMS layer of the app (issue 14), loaded by main.ts with a dynamic import() only when the
+// The LMS layer of the app, loaded by main.ts with a dynamic import() only when the
 // page was launched by an LMS (cmi5 parameters, or ?lms=scorm12): the plain lab never downloads
 // it. `startLms` returns the LmsLink the app drives (src/app/lmsLink.ts).
 

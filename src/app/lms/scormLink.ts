@@ -1,4 +1,4 @@
-// The app launched as a SCORM 1.2 SCO (issue 14, ?lms=scorm12 from the manifest's item
+// The app launched as a SCORM 1.2 SCO (?lms=scorm12 from the manifest's item
 // parameters): LMSInitialize through the LMS's API (found on a parent window or the opener);
 // the learner's seed is cmi.core.student_id; the language cmi.student_preference.language; the
 // pass mark cmi.student_data.mastery_score; saved progress cmi.suspend_data. On pagehide:

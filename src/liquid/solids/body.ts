@@ -21,7 +21,7 @@ export interface SolidSpec {
 
 /** the numbers of one body's saved state (snapshots) */
 export const BODY_STATE_LENGTH = 21;
-/** a save from before the deposit was kept (issue 16's surface reactions): read with no deposit */
+/** a save from before the deposit of surface reactions was kept: read with no deposit */
 export const BODY_STATE_LENGTH_V1 = 20;
 
 /** numbers in a body's rest state (restInto) */
