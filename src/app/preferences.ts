@@ -1,4 +1,4 @@
-// The learner's preferences (issue 15): one typed store, validated with zod, saved in
+// The learner's preferences: one typed store, validated with zod, saved in
 // localStorage and followed by subscription. Language, sound and its volume, reduced motion,
 // high-contrast outlines, the single-key shortcuts, the HUD readouts, seated VR and the bench
 // height, the quality level. The defaults follow prefers-reduced-motion and prefers-contrast.
