@@ -54,14 +54,14 @@ export class Lab implements LabPorts {
   /** after the bench was reset (the autosave saves) */
   onReset: (() => void) | null = null;
   private dialog: ConfirmDialog | null = null;
-  /** the pH meters, thermometers and pH strips drawn (issue 13), when the bench has any */
+  /** the pH meters, thermometers and pH strips drawn, when the bench has any */
   private instrumentsView: InstrumentsView | null = null;
-  /** the stoppered flasks drawn turning over when the model inverts them (issue 13) */
+  /** the stoppered flasks drawn turning over when the model inverts them */
   private inversionView: InversionView | null = null;
-  /** the hot plates' heaters drawn (issue 16), and each plate's HUD button */
+  /** the hot plates' heaters drawn, and each plate's HUD button */
   private heaterView: HeaterView | null = null;
   private readonly heaterButtons: [string, HTMLButtonElement][] = [];
-  /** gas bubbles, the froth of their hold-up and the delivery tubes (issue 16); null where no liquid can release a gas */
+  /** gas bubbles, the froth of their hold-up and the delivery tubes; null where no liquid can release a gas */
   private bubblesView: BubblesView | null = null;
   /** lab seconds per wall second (a scripted replay runs faster; fixed steps keep the physics the same) */
   timeScale = 1;
@@ -98,7 +98,7 @@ export class Lab implements LabPorts {
     this.view.particles.setPrimaryDensities(this.od, COLOUR_CHANNELS);
     this.grabbables = new Grabbables(this.model);
     this.buildScene();
-    // a bench with a burette (issue 13) is looked at higher up, so its scale is in view; with a
+    // a bench with a burette is looked at higher up, so its scale is in view; with a
     // funnel to fill it through, higher still and from further back, so the funnel is in view too
     const funnel = this.model.funnels.length > 0 && this.model.burettes.size > 0;
     const orbit = new OrbitCamera(this.view.camera, { x: LAB_OFFSET.x + 0.1, y: LAB_OFFSET.y + (funnel ? 0.45 : this.model.burettes.size ? 0.32 : 0.05), z: LAB_OFFSET.z }, funnel ? 1.35 : 1.05);
@@ -129,7 +129,7 @@ export class Lab implements LabPorts {
       this.access?.setDown();
       this.desktop.release();
       this.desktop.enabled = false;
-      // the headset's system menu or a blur (issue 12): whatever the hands hold is set down upright, the lab kept
+      // the headset's system menu or a blur: whatever the hands hold is set down upright, the lab kept
       const s = this.view.renderer.xr.getSession();
       s?.addEventListener('visibilitychange', () => {
         if (s.visibilityState !== 'visible') this.xr.releaseAll();
@@ -175,21 +175,21 @@ export class Lab implements LabPorts {
       this.names.set(c.id, spec.name);
       this.grabbables.add({ id: c.id, name: this.text(spec.name), kind: 'container', position: c.position.clone(), orientation: c.orientation.clone(), grabHeight: c.shape.profile.height * 0.6 });
     }
-    // the liquid on the outside of the glass and on the bench (issue 17)
+    // the liquid on the outside of the glass and on the bench
     this.world.containers.forEach((c, i) => {
       v.addFilm(c.id, this.world.wet.films[i]);
       const inner = this.world.wet.innerFilms[i];
       if (inner) v.addFilm(c.id, inner.film, 'inner');
     });
     v.attachPuddle(this.world.wet.puddle, this.model.chemistry.puddle);
-    // stoppered volumetric flasks (issue 13): drawn turning over each time the model inverts one
+    // stoppered volumetric flasks: drawn turning over each time the model inverts one
     const flasks = new Map<string, { group: import('three').Object3D; height: number }>();
     for (const c of this.world.containers) {
       const m = v.containers.get(c.id);
       if (m && hasStopper(c.shape)) flasks.set(c.id, { group: m.group, height: c.shape.profile.height });
     }
     if (flasks.size) this.inversionView = new InversionView(flasks, (id) => this.model.inversions.get(id) ?? 0);
-    // burettes' stopcocks (issue 13): drawn, and turned by the wheel or a drag on the handle
+    // burettes' stopcocks: drawn, and turned by the wheel or a drag on the handle
     const stopcocks = this.stopcocks;
     for (const b of this.model.burettes.values()) {
       const mesh = v.addStopcock(b);
@@ -199,7 +199,7 @@ export class Lab implements LabPorts {
       this.bubblesView = new BubblesView(this.model);
       v.addStatic(this.bubblesView.group);
     }
-    // the instruments (issue 13): the meter's display and probe, the strips and their chart
+    // the instruments: the meter's display and probe, the strips and their chart
     const inst = this.model.instruments;
     if (inst.meters.size + inst.thermometers.size + inst.strips.size > 0) {
       const world = this.world;
@@ -236,13 +236,13 @@ export class Lab implements LabPorts {
     this.names.set(WASH_BOTTLE.id, WASH_BOTTLE.name);
     v.addProp(WASH_BOTTLE.id, washBottle(WASH_BOTTLE.id, t('reagent.water'), t('glass.washBottleShort')), true);
     this.grabbables.add({ id: WASH_BOTTLE.id, name: this.text(WASH_BOTTLE.name), kind: 'wash', position: new Vec3(...WASH_BOTTLE.position), orientation: new Quat(), grabHeight: 0.08 });
-    // the paper towel (issue 17): set down on a puddle it soaks it up; set down in the sink it is wrung out
+    // the paper towel: set down on a puddle it soaks it up; set down in the sink it is wrung out
     if (this.world.wet.towel(TOWEL.id)) {
       this.names.set(TOWEL.id, TOWEL.name);
       v.addProp(TOWEL.id, towelMesh(TOWEL.id), true);
       this.grabbables.add({ id: TOWEL.id, name: this.text(TOWEL.name), kind: 'towel', position: new Vec3(...TOWEL.position), orientation: new Quat(), grabHeight: 0.01 });
     }
-    // the solids (issue 17): picked up, carried and let go like the other props, falling where let go
+    // the solids: picked up, carried and let go like the other props, falling where let go
     const solidKey = { ice: 'glass.ice', marble: 'glass.marble', zinc: 'glass.zinc', iron: 'glass.iron', 'stir-bar': 'glass.stirBar' } as const;
     for (const b of this.world.solids.bodies) {
       const label: Label = { key: solidKey[b.kind] };
@@ -253,13 +253,13 @@ export class Lab implements LabPorts {
       this.model.poseOf(b.id, p, q);
       this.grabbables.add({ id: b.id, name: this.text(label), kind: 'solid', position: p, orientation: q, grabHeight: 0 });
     }
-    // the hot plates and their stirrers (issues 16, 17)
+    // the hot plates and their stirrers
     for (const p of this.model.stirrers.plates.values()) {
       const m = hotplateMesh(p.id, PLATE_HALF_WIDTH, p.id === HOTPLATE.id ? HOTPLATE.thickness : Math.max(0.004, p.position.y));
       m.position.set(p.position.x, p.position.y, p.position.z);
       v.addStatic(m);
     }
-    // the heaters (issue 16): the glow, lamp and display; a HUD button per plate steps its setting
+    // the heaters: the glow, lamp and display; a HUD button per plate steps its setting
     // off → 100 → 200 → 300 °C → off (a button: mouse and keyboard alike)
     if (this.model.heaters.plates.size) {
       this.heaterView = new HeaterView(this.model.heaters);
@@ -446,7 +446,7 @@ export class Lab implements LabPorts {
       const volume = (c.volume * 1e6).toFixed(1);
       const sp = this.model.chemistry.container(g.id).speciation;
       const pH = c.volume > EMPTY_GLASS_M3 && sp.converged && Number.isFinite(sp.pH) ? sp.pH.toFixed(2) : null;
-      // the liquid's temperature beside its pH (issue 16, src/lab/heat.ts)
+      // the liquid's temperature beside its pH (src/lab/heat.ts)
       const T = this.model.chemistry.container(g.id).heat?.temperature_C;
       this.hud.setInfo(pH ? (T !== undefined ? t('app.volumePHT', { name: g.name, volume, pH, T: T.toFixed(1) }) : t('app.volumePH', { name: g.name, volume, pH })) : t('app.volume', { name: g.name, volume }));
     } else this.hud.setInfo(g.name);
