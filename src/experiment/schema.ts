@@ -133,7 +133,7 @@ export const Container = z.strictObject({
   ...Orientation,
   contents: Contents.optional().describe('{ volume_mL, color } or { solution, conc_M?, volume_mL, color? } or { mix: [...] }'),
   inflow_color: Color.optional().describe('colour for liquid poured in that has none of its own'),
-  gas_to: Id.optional().describe('a bung with a delivery tube into this other glass: the gas this liquid releases dissolves there (issue 16)'),
+  gas_to: Id.optional().describe('a bung with a delivery tube into this other glass: the gas this liquid releases dissolves there'),
 });
 
 export const Dropper = z.strictObject({
