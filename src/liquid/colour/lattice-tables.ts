@@ -81,3 +81,29 @@ export function nearestFrom(mask: ArrayLike<number>, nx: number, nz: number, nea
   return true;
 }
 
+
+/**
+ * Splits the active list (row-major, as buildNeighbourTables makes it) into segments, in the
+ * same order: seg[3s], seg[3s + 1] = the range [a0, a1) of active indices, seg[3s + 2] = 1 when
+ * those cells are consecutive in a row and every one has all four neighbours open (then its
+ * neighbours are i ± 1 and i ± nx and a loop can index them directly), 0 for cells at a wall
+ * (their neighbours come from nbr). seg must hold 3·(active count) entries. Returns the count.
+ */
+export function buildSegments(active: Int32Array, nbr: Int32Array, count: number, nx: number, seg: Int32Array): number {
+  let n = 0;
+  for (let a = 0; a < count; a++) {
+    const i = active[a];
+    const b = 4 * a;
+    const inner = nbr[b] === i + 1 && nbr[b + 1] === i - 1 && nbr[b + 2] === i + nx && nbr[b + 3] === i - nx ? 1 : 0;
+    const s = 3 * (n - 1);
+    // extend the last segment when of the same kind and, for an inner run, the next cell in its row
+    if (n > 0 && seg[s + 2] === inner && (inner === 0 || active[a - 1] === i - 1)) seg[s + 1] = a + 1;
+    else {
+      seg[3 * n] = a;
+      seg[3 * n + 1] = a + 1;
+      seg[3 * n + 2] = inner;
+      n++;
+    }
+  }
+  return n;
+}

@@ -19,7 +19,7 @@
 // Nothing leaves or enters except through inject / extract / scaleTo / fill, which are the
 // explicit sources and sinks. Units: m, s, m²/s, m/s.
 
-import { buildNeighbourTables, nearestFrom } from './lattice-tables';
+import { buildNeighbourTables, buildSegments, nearestFrom } from './lattice-tables';
 
 /** 2·Σλ per sub-step (0.8 of the explicit stability limit 1) */
 export const DIFFUSION_STABILITY = 0.8;
@@ -78,6 +78,14 @@ export class SurfaceLattice {
   private active: Int32Array;
   private nbr: Int32Array;
   activeCount = 0;
+  /** the active list in segments (lattice-tables.ts buildSegments) */
+  private readonly seg: Int32Array;
+  private segCount = 0;
+  /** the x-face (z-face) whose left (lower) cell is i, −1 when none */
+  private readonly xFaceOf: Int32Array;
+  private readonly zFaceOf: Int32Array;
+  /** each active cell's faces, −x, +x, −z, +z (−1 where a wall is) */
+  private readonly cellFaces: Int32Array;
   /** faces between two active cells: left cell of x-faces, lower cell of z-faces */
   private xFaces: Int32Array;
   private zFaces: Int32Array;
@@ -131,6 +139,10 @@ export class SurfaceLattice {
     this.mask = new Uint8Array(n2);
     this.active = new Int32Array(n2);
     this.nbr = new Int32Array(4 * n2);
+    this.seg = new Int32Array(3 * n2);
+    this.xFaceOf = new Int32Array(n2);
+    this.zFaceOf = new Int32Array(n2);
+    this.cellFaces = new Int32Array(4 * n2);
     this.xFaces = new Int32Array(n2);
     this.zFaces = new Int32Array(n2);
     this.nearest = new Int32Array(n2).fill(-1);
@@ -317,30 +329,38 @@ export class SurfaceLattice {
     return n;
   }
 
-  /** One FTCS sub-step of P and the live Q channels (`live` offsets in liveOff), a cell at a
-   * time so that its neighbour indices are read once for all fields; each field's value is the
-   * same expression, so the result does not depend on how the fields are interleaved. */
+  /** One FTCS sub-step of P and the live Q channels (`live` offsets in liveOff). */
   private diffuse(live: number, lx: number, lz: number, ly: number): void {
-    const { active, nbr, n2, p, q, pNext, qNext, liveOff } = this;
-    const count = this.activeCount;
+    this.diffuseField(this.p, this.pNext, 0, lx, lz, ly);
+    for (let f = 0; f < live; f++) this.diffuseField(this.q, this.qNext, this.liveOff[f], lx, lz, ly);
+  }
+
+  /** One FTCS sub-step of the field at src[off..] into dst: runs of cells away from the walls
+   * index their neighbours directly, cells at a wall through the mirrored neighbour table
+   * (the same neighbours, so the same values). */
+  private diffuseField(src: Float64Array, dst: Float64Array, off: number, lx: number, lz: number, ly: number): void {
+    const { active, nbr, seg, n2, nx } = this;
+    const segs = this.segCount;
     const last = this.layers - 1;
     for (let l = 0; l <= last; l++) {
-      const o = n2 * l;
+      const o = off + n2 * l;
       // mirrored top and bottom: the missing neighbour is the cell itself
       const up = l > 0 ? -n2 : 0;
       const dn = l < last ? n2 : 0;
-      for (let a = 0, b = 0; a < count; a++, b += 4) {
-        const j = o + active[a];
-        const e = o + nbr[b];
-        const w = o + nbr[b + 1];
-        const nn = o + nbr[b + 2];
-        const so = o + nbr[b + 3];
-        const c = p[j];
-        pNext[j] = c + lx * (p[e] + p[w] - 2 * c) + lz * (p[nn] + p[so] - 2 * c) + ly * (p[j + up] + p[j + dn] - 2 * c);
-        for (let f = 0; f < live; f++) {
-          const k = liveOff[f];
-          const ck = q[k + j];
-          qNext[k + j] = ck + lx * (q[k + e] + q[k + w] - 2 * ck) + lz * (q[k + nn] + q[k + so] - 2 * ck) + ly * (q[k + j + up] + q[k + j + dn] - 2 * ck);
+      for (let s = 0; s < segs; s++) {
+        const a0 = seg[3 * s];
+        const a1 = seg[3 * s + 1];
+        if (seg[3 * s + 2] === 1) {
+          for (let j = o + active[a0], e = j + (a1 - a0); j < e; j++) {
+            const c = src[j];
+            dst[j] = c + lx * (src[j + 1] + src[j - 1] - 2 * c) + lz * (src[j + nx] + src[j - nx] - 2 * c) + ly * (src[j + up] + src[j + dn] - 2 * c);
+          }
+        } else {
+          for (let a = a0, b = 4 * a0; a < a1; a++, b += 4) {
+            const j = o + active[a];
+            const c = src[j];
+            dst[j] = c + lx * (src[o + nbr[b]] + src[o + nbr[b + 1]] - 2 * c) + lz * (src[o + nbr[b + 2]] + src[o + nbr[b + 3]] - 2 * c) + ly * (src[j + up] + src[j + dn] - 2 * c);
+          }
         }
       }
     }
@@ -409,47 +429,71 @@ export class SurfaceLattice {
     this.advectFaces(u, w, dt);
   }
 
-  /** One donor-cell sub-step of P and the live Q channels: each face's upwind cell is chosen
-   * once for all fields; every cell of every field receives the same additions in the same
-   * order (its copy, then its x-faces, then its z-faces) as a field-at-a-time pass would. */
+  /** One donor-cell sub-step of P and the live Q channels (`live` offsets in liveOff). */
   private advectAll(live: number): void {
-    const { n2, layers, nx, active, xFaces, zFaces, cFx, cFz, p, q, pNext, qNext, liveOff } = this;
-    const count = this.activeCount;
-    const fx = this.xFaceCount;
-    const fz = this.zFaceCount;
+    this.advectField(this.p, this.pNext, 0);
+    for (let f = 0; f < live; f++) this.advectField(this.q, this.qNext, this.liveOff[f]);
+  }
+
+  /**
+   * One donor-cell sub-step of the field at src[off..] into dst. Each cell gathers the fluxes
+   * through its own faces, flux = c·(the upwind cell), c the face's Courant number: it keeps
+   * its content, gains the flux through its −x face, loses that through its +x face, gains
+   * through −z and loses through +z — the order in which a pass over the x-faces and then the
+   * z-faces would add them, so each sum is the same double. Faces into a wall carry nothing and
+   * are skipped. In a run away from the walls the faces are consecutive in the face lists.
+   */
+  private advectField(src: Float64Array, dst: Float64Array, off: number): void {
+    const { n2, layers, nx, active, seg, cellFaces, xFaceOf, zFaceOf, cFx, cFz } = this;
+    const segs = this.segCount;
     for (let l = 0; l < layers; l++) {
-      const o = n2 * l;
-      for (let a = 0; a < count; a++) {
-        const j = o + active[a];
-        pNext[j] = p[j];
-        for (let f = 0; f < live; f++) qNext[liveOff[f] + j] = q[liveOff[f] + j];
-      }
-      for (let f = 0; f < fx; f++) {
-        const i = o + xFaces[f];
-        const c = cFx[f];
-        const d = c > 0 ? i : i + 1;
-        const flux = c * p[d];
-        pNext[i] -= flux;
-        pNext[i + 1] += flux;
-        for (let g = 0; g < live; g++) {
-          const k = liveOff[g];
-          const fk = c * q[k + d];
-          qNext[k + i] -= fk;
-          qNext[k + i + 1] += fk;
-        }
-      }
-      for (let f = 0; f < fz; f++) {
-        const i = o + zFaces[f];
-        const c = cFz[f];
-        const d = c > 0 ? i : i + nx;
-        const flux = c * p[d];
-        pNext[i] -= flux;
-        pNext[i + nx] += flux;
-        for (let g = 0; g < live; g++) {
-          const k = liveOff[g];
-          const fk = c * q[k + d];
-          qNext[k + i] -= fk;
-          qNext[k + i + nx] += fk;
+      const o = off + n2 * l;
+      for (let s = 0; s < segs; s++) {
+        const a0 = seg[3 * s];
+        const a1 = seg[3 * s + 1];
+        if (seg[3 * s + 2] === 1) {
+          const i0 = active[a0];
+          let fw = xFaceOf[i0 - 1];
+          let fs = zFaceOf[i0 - nx];
+          let fn = zFaceOf[i0];
+          for (let j = o + i0, e = j + (a1 - a0); j < e; j++, fw++, fs++, fn++) {
+            let v = src[j];
+            let c = cFx[fw];
+            v += c * src[c > 0 ? j - 1 : j];
+            c = cFx[fw + 1];
+            v -= c * src[c > 0 ? j : j + 1];
+            c = cFz[fs];
+            v += c * src[c > 0 ? j - nx : j];
+            c = cFz[fn];
+            v -= c * src[c > 0 ? j : j + nx];
+            dst[j] = v;
+          }
+        } else {
+          for (let a = a0, b = 4 * a0; a < a1; a++, b += 4) {
+            const j = o + active[a];
+            let v = src[j];
+            let f = cellFaces[b];
+            if (f >= 0) {
+              const c = cFx[f];
+              v += c * src[c > 0 ? j - 1 : j];
+            }
+            f = cellFaces[b + 1];
+            if (f >= 0) {
+              const c = cFx[f];
+              v -= c * src[c > 0 ? j : j + 1];
+            }
+            f = cellFaces[b + 2];
+            if (f >= 0) {
+              const c = cFz[f];
+              v += c * src[c > 0 ? j - nx : j];
+            }
+            f = cellFaces[b + 3];
+            if (f >= 0) {
+              const c = cFz[f];
+              v -= c * src[c > 0 ? j : j + nx];
+            }
+            dst[j] = v;
+          }
         }
       }
     }
@@ -653,6 +697,19 @@ export class SurfaceLattice {
     this.activeCount = t.active;
     this.xFaceCount = t.xFaces;
     this.zFaceCount = t.zFaces;
+    this.segCount = buildSegments(this.active, this.nbr, t.active, this.nx, this.seg);
+    const { xFaceOf, zFaceOf, cellFaces, active, nbr, nx } = this;
+    xFaceOf.fill(-1);
+    zFaceOf.fill(-1);
+    for (let f = 0; f < t.xFaces; f++) xFaceOf[this.xFaces[f]] = f;
+    for (let f = 0; f < t.zFaces; f++) zFaceOf[this.zFaces[f]] = f;
+    for (let a = 0, b = 0; a < t.active; a++, b += 4) {
+      const i = active[a];
+      cellFaces[b] = nbr[b + 1] !== i ? xFaceOf[i - 1] : -1;
+      cellFaces[b + 1] = nbr[b] !== i ? xFaceOf[i] : -1;
+      cellFaces[b + 2] = nbr[b + 3] !== i ? zFaceOf[i - nx] : -1;
+      cellFaces[b + 3] = nbr[b + 2] !== i ? zFaceOf[i] : -1;
+    }
     nearestFrom(this.mask, this.nx, this.nz, this.nearest, this.bfsQueue);
   }
 

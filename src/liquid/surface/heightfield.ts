@@ -9,7 +9,7 @@
 // changes, w is shifted in both time levels so the true surface stays continuous and then
 // oscillates about the new equilibrium. Units: metres, seconds.
 
-import { buildNeighbourTables } from '../colour/lattice-tables';
+import { buildNeighbourTables, buildSegments } from '../colour/lattice-tables';
 import * as pm from '../math/portable';
 
 export const CFL_SQ_TARGET = 0.3;
@@ -48,6 +48,9 @@ export class Heightfield {
   private readonly nbr: Int32Array;
   private readonly xFaces: Int32Array;
   private readonly zFaces: Int32Array;
+  /** the active list in runs away from the walls and cells at a wall (buildSegments) */
+  private readonly seg: Int32Array;
+  private segCount = 0;
   activeCount = 0;
   /** radius of the active disc, m */
   radius = 0;
@@ -82,6 +85,7 @@ export class Heightfield {
     this.nbr = new Int32Array(4 * N);
     this.xFaces = new Int32Array(N);
     this.zFaces = new Int32Array(N);
+    this.seg = new Int32Array(3 * N);
     this.xs = new Float64Array(n);
     this.zs = new Float64Array(n);
     for (let i = 0; i < n; i++) {
@@ -128,6 +132,7 @@ export class Heightfield {
     }
     this.activeCount = count;
     buildNeighbourTables(mask, nx, nz, this.act, this.nbr, this.xFaces, this.zFaces);
+    this.segCount = buildSegments(this.act, this.nbr, count, nx, this.seg);
     this.removeMean();
   }
 
@@ -217,8 +222,9 @@ export class Heightfield {
    * shifts are written once at the end.
    */
   private substeps(subs: number, c2: number, damp: number): void {
-    const { act, nbr } = this;
+    const { act, nbr, seg, nx } = this;
     const count = this.activeCount;
+    const segs = this.segCount;
     const lim = this.limit;
     let mp = 0;
     let mc = 0;
@@ -227,16 +233,34 @@ export class Heightfield {
       const wPrev = this.prev;
       const next = this.next;
       let sum = 0;
-      for (let a = 0, b = 0; a < count; a++, b += 4) {
-        const i = act[a];
-        const zc = w[i] - mc;
-        const zp = wPrev[i] - mp - mc;
-        let z = zc + damp * (zc - zp) + c2 * (w[nbr[b]] - mc + (w[nbr[b + 1]] - mc) + (w[nbr[b + 2]] - mc) + (w[nbr[b + 3]] - mc) - 4 * zc);
-        if (z > lim) z = lim;
-        else if (z < -lim) z = -lim;
-        else if (Number.isNaN(z)) z = 0;
-        next[i] = z;
-        sum += z;
+      // segments in row-major order, so the sum is taken in the same order as over the grid
+      for (let g = 0; g < segs; g++) {
+        const a0 = seg[3 * g];
+        const a1 = seg[3 * g + 1];
+        if (seg[3 * g + 2] === 1) {
+          for (let i = act[a0], e = i + (a1 - a0); i < e; i++) {
+            const zc = w[i] - mc;
+            const zp = wPrev[i] - mp - mc;
+            let z = zc + damp * (zc - zp) + c2 * (w[i + 1] - mc + (w[i - 1] - mc) + (w[i + nx] - mc) + (w[i - nx] - mc) - 4 * zc);
+            if (z > lim) z = lim;
+            else if (z < -lim) z = -lim;
+            else if (Number.isNaN(z)) z = 0;
+            next[i] = z;
+            sum += z;
+          }
+        } else {
+          for (let a = a0, b = 4 * a0; a < a1; a++, b += 4) {
+            const i = act[a];
+            const zc = w[i] - mc;
+            const zp = wPrev[i] - mp - mc;
+            let z = zc + damp * (zc - zp) + c2 * (w[nbr[b]] - mc + (w[nbr[b + 1]] - mc) + (w[nbr[b + 2]] - mc) + (w[nbr[b + 3]] - mc) - 4 * zc);
+            if (z > lim) z = lim;
+            else if (z < -lim) z = -lim;
+            else if (Number.isNaN(z)) z = 0;
+            next[i] = z;
+            sum += z;
+          }
+        }
       }
       const mean = sum / count;
       this.next = wPrev;
