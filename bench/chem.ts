@@ -48,7 +48,7 @@ export const chemCases: BenchCase[] = [
     },
   },
   {
-    // issue 16: a permanganate titration flask part way (Fe2+, Fe3+, Mn2+, sulfate, acid), a drop of
+    // a permanganate titration flask part way (Fe2+, Fe3+, Mn2+, sulfate, acid), a drop of
     // KMnO4 lands: the warm re-solve plus what the redox process costs per solve (rate + headroom)
     name: 'chem-solve-warm-redox',
     frames: 600,
@@ -75,7 +75,7 @@ export const chemCases: BenchCase[] = [
     },
   },
   {
-    // issue 16: the same warm re-solve as the liquid's temperature moves (a cooling or heated
+    // the same warm re-solve as the liquid's temperature moves (a cooling or heated
     // beaker): the constants recomputed by van 't Hoff every solve, the chemical enthalpy summed
     name: 'chem-solve-warm-T',
     frames: 600,

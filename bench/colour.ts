@@ -1,4 +1,4 @@
-// Benchmark cases of colour diffusion and the vortex (issue 3, MODEL.md §3–4), per 90 Hz frame:
+// Benchmark cases of colour diffusion and the vortex (MODEL.md §3–4), per 90 Hz frame:
 // the 64×64×3 surface lattice alone, and a stirred 64² surface (rod → stir detector → dip,
 // spiral waves, rod wake, swirl advection and boosted diffusion of the lattice and the plane);
 // the -32 variants show the cost of a 32² colour lattice (cost ∝ cells × sub-steps ∝ 1/d⁴).

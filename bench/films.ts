@@ -1,4 +1,4 @@
-// Benchmark cases of the films, dribbling and puddles (issue 17, docs/model.md "Beyond the paper:
+// Benchmark cases of the films, dribbling and puddles (docs/model.md "Beyond the paper:
 // films, dribbling and puddles"), per 90 Hz frame: `dribble-pour` is a 250 mL beaker tipped just
 // past its spill angle into a 600 mL one, its slow outflow dribbling down the outside (a live wall
 // film, hanging drops falling, a puddle under it); `puddle-spread` is 60 mL tipped out onto the

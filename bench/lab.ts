@@ -1,4 +1,4 @@
-// Benchmark cases of the lab with chemistry (issue 5, docs/chemistry-in-the-liquid.md), per
+// Benchmark cases of the lab with chemistry (docs/chemistry-in-the-liquid.md), per
 // 90 Hz frame: `lab-default` is four beakers — one pouring into another, one stirred, all
 // diffusing — each with its Speciator, Sediment and fraction-carrying lattices; `lab-colours`
 // adds the view's per-frame work (one container's surface and plane cell colours, round-robin);

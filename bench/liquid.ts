@@ -1,4 +1,4 @@
-// Benchmark cases of the liquid core (issue 2): whole scenes stepped per 90 Hz frame.
+// Benchmark cases of the liquid core: whole scenes stepped per 90 Hz frame.
 import { preset } from '../src/liquid/geometry/shape';
 import { Quat, tiltQuat } from '../src/liquid/math/quat';
 import { Vec3 } from '../src/liquid/math/vec3';
@@ -102,7 +102,7 @@ function particles(count: number): () => void {
   };
 }
 
-/** An upright beaker-250 under a 40 mL/s tap, filled to its brim: it overflows all round (issue 11). */
+/** An upright beaker-250 under a 40 mL/s tap, filled to its brim: it overflows all round. */
 function overflowTap(): () => void {
   const w = new LiquidWorld();
   const frame = framer(w);

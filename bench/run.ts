@@ -57,7 +57,7 @@ for (const c of cases) {
   results.push(r);
   if (!json) console.log(`${r.case.padEnd(18)} median ${r.median_ms.toFixed(3).padStart(8)} ms   p95 ${r.p95_ms.toFixed(3).padStart(8)} ms   (${r.frames} frames${r.heap_growth_kB !== undefined ? `, heap ${r.heap_growth_kB} kB` : ''})`);
 }
-// The allocation probe of issue 2: the heap before and after 10⁴ world steps of a pour (after GC).
+// The allocation probe: the heap before and after 10⁴ world steps of a pour (after GC).
 if (!only || only === 'alloc-probe') {
   const gc = (globalThis as { gc?: () => void }).gc;
   const step = liquidCases[0].setup();

@@ -1,4 +1,4 @@
-// Benchmark cases of the solids in the liquid (issue 17): `ice-4-cubes` — four ice cubes dropped
+// Benchmark cases of the solids in the liquid: `ice-4-cubes` — four ice cubes dropped
 // one after another into 150 mL of water at 25 °C in a 250 mL beaker, bobbing, tipping and
 // melting (the whole world: the glass's surface, colours and the bodies), per 90 Hz frame.
 // Target ≤ 0.3 ms.

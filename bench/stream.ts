@@ -1,7 +1,7 @@
 // The stream's own JS per frame (src/view/StreamMesh.sync: flow estimate, capsules, colours,
 // landing prediction) with 5000 particles in flight, in Node's V8 (the same engine as Chromium;
 // no WebGL is needed to fill the buffers). Two pours and a tap, 12 tracer channels. Reports
-// the median and p95 over 600 frames; the budget is 1 ms (issue 12).
+// the median and p95 over 600 frames; the budget is 1 ms.
 //   node --import tsx bench/stream.ts [--json]
 import { StreamMesh } from '../src/view/StreamMesh';
 import { Landing } from '../src/view/landing';

@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-// Issue 7: what the app ships (`npm audit --omit=dev`) must have no high or critical
+// What the app ships (`npm audit --omit=dev`) must have no high or critical
 // advisories. Fails on any such finding. When the registry's audit endpoint cannot be
 // reached or refuses the request (this workplace's registry mirror answers 405 to the bulk
 // advisory POST), it says so plainly and does not pretend to have checked.

@@ -10,7 +10,7 @@
 // page's main thread does for a frame: input, the model's steps while they run in the page,
 // view sync, HUD, access) and model_ms (the model's steps alone). CDP's throttle slows the page's
 // main thread; a dedicated worker's thread is a separate target it does not reach.
-// Each run is made at each quality level (issue 12; the preference is set before the load) and
+// Each run is made at each quality level (the preference is set before the load) and
 // adds: quality, draw_calls and triangles (renderer.info, the most seen during the pour), and
 // stream_js_ms_median (the stream's own JS per frame, StreamMesh.sync, with
 // the tap at 12 000 particles/s, about 2600 in flight; bench/stream.ts measures 5000 in Node).
@@ -133,7 +133,7 @@ async function run(kind, quality) {
       world_step_ms_median: +rep.diagnostics.step_ms_median.toFixed(2),
       // sim+JS for a 60 Hz display (one frame = 2 steps of 1/120 s)
       sim_js_ms_at_60hz_est: +(stats.view_ms_median + 2 * rep.diagnostics.step_ms_median).toFixed(2),
-      // measured on the 90 Hz frame clock (the issue 12 budget is 2 ms): median and p95 of sim+JS,
+      // measured on the 90 Hz frame clock (the budget was 2 ms): median and p95 of sim+JS,
       // the app's share, and the model's steps per frame (4/3 on average)
       sim_js_ms_at_90hz_median: +at90.js_ms_median.toFixed(2),
       sim_js_ms_at_90hz_p95: +at90.js_ms_p95.toFixed(2),
@@ -153,7 +153,7 @@ async function run(kind, quality) {
       frame_ms_median: +stats.frame_ms_median.toFixed(1),
       frame_ms_p95: +stats.frame_ms_p95.toFixed(1),
       fps_median: +(1000 / Math.max(1, stats.frame_ms_median)).toFixed(1),
-      // from the lab's construction, and from the page's navigation (the issue 12 budget: 2 s)
+      // from the lab's construction, and from the page's navigation (the earlier budget: 2 s)
       first_frame_ms: Math.round(stats.first_frame_ms),
       first_frame_since_navigation_ms: Math.round(stats.first_frame_since_navigation_ms),
       load_to_first_frame_ms: loadToFirstFrame,

@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-// `npm run fuzz -- --minutes M --seed N [--rate R] [--mode desktop|xr|both] [--gl=…]` (issue 7):
+// `npm run fuzz -- --minutes M --seed N [--rate R] [--mode desktop|xr|both] [--gl=…]`:
 // runs the built app under ?fuzz&ea in headless Chromium (the production CSP, as the browser
 // tests do), desktop input first and then the emulated Quest 3 (IWER) for the rest of the time.
 // Fails (exit 1) on a broken invariant or any console error, printing the seed and writing the

@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-// npm run package:cmi5 — a cmi5 course package of the built app (issue 14; cmi5 §13 Course
+// npm run package:cmi5 — a cmi5 course package of the built app (cmi5 §13 Course
 // Structure, §14 Course Package): cmi5.xml at the root of a zip with every file of dist/. One
 // AU per shipped lesson: its url is index.html?lesson=<id> (relative, inside the package),
 // masteryScore the lesson's pass mark (0..1), moveOn CompletedAndPassed, launchMethod AnyWindow,

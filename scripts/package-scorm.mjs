@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-// npm run package:scorm — SCORM 1.2 packages of the built app (issues 6, 14), zipped with fflate:
+// npm run package:scorm — SCORM 1.2 packages of the built app, zipped with fflate:
 //   - the course: one package, imsmanifest.xml with one item (SCO) per shipped lesson; each item
 //     launches the one SCO resource (index.html) with its `parameters` attribute
 //     (?lms=scorm12&lesson=<id>), and the mastery score from the lesson's pass mark;

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Ralph, a real xAPI Learning Record Store, for the LMS tests (issue 6; issue 7 LRS faults).
+# Ralph, a real xAPI Learning Record Store, for the LMS tests and its faults.
 #   scripts/ralph.sh install          create the venv (artifacts/ralph-venv, git-ignored) if missing
 #   scripts/ralph.sh start DIR PORT   start on 127.0.0.1:PORT, statements and auth under DIR;
 #                                     waits until /whoami answers, prints the pid

@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-// `npm test`'s pretest (issue 10, "set-up on a fresh machine"): makes sure what the tests need
+// `npm test`'s pretest ("set-up on a fresh machine"): makes sure what the tests need
 // is on this machine, quickly when it already is, so `npm ci && npm test` works on a fresh
 // Debian machine as the README promises:
 //   - Debian packages: chromium (the browser tests), Mesa (faster headless WebGL), a CJK font

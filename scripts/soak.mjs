@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-// `npm run soak -- [--minutes 30] [--warmup M] [--every S] [--gl=…]` (issue 7 "Soak"): the built
+// `npm run soak -- [--minutes 30] [--warmup M] [--every S] [--gl=…]`: the built
 // app in headless Chromium under ?ea, driven through a scripted loop with the real mouse and
 // keyboard (pour the 250 mL beaker into the 100 mL one, stir with the rod, add drops, Reset and
 // confirm), sampled every S seconds after a forced GC: the JS heap (CDP Runtime.getHeapUsage),

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Colours of measured absorption spectra, for the colour tests (issue 16, "Truer colours").
+"""Colours of measured absorption spectra, for the colour tests ("Truer colours").
 
 Writes tests/fixtures/chem/colour-reference.json; with --fit, prints the Gaussian-in-energy
 band fits that src/chem/data/spectra.ts carries for MnO4- and Cu2+ (rounded there).

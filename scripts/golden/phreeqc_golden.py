@@ -40,7 +40,6 @@ STOCK = {
     "FeCl3": {"Fe(3)": 1, "Cl": 3},
     "BaCl2": {"Ba": 1, "Cl": 2},
     "Na2SO4": {"Na": 2, "S(6)": 1},
-    # issue 16
     "H2SO4": {"S(6)": 1},
     "HNO3": {"N(5)": 1},
     "ZnSO4": {"Zn": 1, "S(6)": 1},
@@ -176,7 +175,7 @@ PH_CASES = [
     ("sodium acetate (equivalence)", "minteq.v4.dat", [m("CH3COOH", 0.1, 25), m("NaOH", 0.1, 25)]),
     ("CuSO4 0.01 M (hydrolysis)", "minteq.v4.dat", [m("CuSO4", 0.01, 50)]),
     ("FeCl3 0.001 M (hydrolysis)", "minteq.v4.dat", [m("FeCl3", 0.001, 50)]),
-    # issue 16: the new stockroom, copper, iron and aluminium salts and their mixtures with acids
+    # the new stockroom, copper, iron and aluminium salts and their mixtures with acids
     ("H2SO4 0.1 M", "phreeqc.dat", [m("H2SO4", 0.1, 50)]),
     ("H2SO4 0.01 M", "phreeqc.dat", [m("H2SO4", 0.01, 50)]),
     ("HNO3 0.1 M", "phreeqc.dat", [m("HNO3", 0.1, 50)]),
@@ -220,7 +219,7 @@ PH_CASES = [
 SAT = [
     ("AgCl", "Cerargyrite", "AgNO3", "NaCl", 1),
     ("PbI2", "PbI2", "Pb(NO3)2", "KI", 2),
-    # issue 16: the solids of the classic ion tests
+    # the solids of the classic ion tests
     ("AgBr", "Bromyrite", "AgNO3", "KBr", 1),
     ("Ag2O", "Ag2O", "AgNO3", "NaOH", 1),
     ("Pb(OH)2", "PbO:0.3H2O", "Pb(NO3)2", "NaOH", 2),
@@ -236,7 +235,7 @@ SAT = [
 ]
 
 # Mixtures at stockroom strength with every candidate solid allowed (EQUILIBRIUM_PHASES):
-# which solids form, how much, and the pH after (the classic ion tests of issue 16). No
+# which solids form, how much, and the pH after (the classic ion tests). No
 # nitrate with ammonia here: in a reaction step PHREEQC lets N(5) and N(-3) react (to
 # nitrite, acid), a redox equilibrium that is no part of the solver or of the beaker.
 EQUIL_CASES = [

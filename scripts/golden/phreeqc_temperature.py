@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Regenerate tests/fixtures/chem/phreeqc-temperature.json: PHREEQC at temperatures other than 25 °C
-(issue 16, heat and temperature; docs/chemistry.md §6).
+(heat and temperature; docs/chemistry.md §6).
 
 Needs:  pip install phreeqc==1.1.1        (IPhreeqc bindings with bundled databases)
 Run by hand from the repo root:  python3 scripts/golden/phreeqc_temperature.py

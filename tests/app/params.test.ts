@@ -54,7 +54,7 @@ describe('parseParams', () => {
   });
 });
 
-describe('parseParams checks each value whole (issue 18)', () => {
+describe('parseParams checks each value whole', () => {
   const pad = `5${' '.repeat(63)}junk`;
   it.each([
     [`?stress=${encodeURIComponent(pad)}`, 'stress'],

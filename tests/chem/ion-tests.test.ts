@@ -12,7 +12,7 @@ const mix = (...parts: [string, number, number][]): Solution => {
 };
 const solids = (s: Solution) => Object.keys(speciate(s).solidsReport_mg());
 
-describe('the classic ion tests (issue 16)', () => {
+describe('the classic ion tests', () => {
   it('silver nitrate and sodium hydroxide give brown Ag2O (no longer a clear solution)', () => {
     const s = mix(['AgNO3', 0.1, 5], ['NaOH', 0.1, 5]);
     expect(solids(s)).toEqual(['Ag2O']);

@@ -82,7 +82,7 @@ describe('meniscus run', () => {
   });
 });
 
-describe('meniscus run: hostile arguments and inputs (issue 18)', () => {
+describe('meniscus run: hostile arguments and inputs', () => {
   const ok = 'examples/pour-coloured-water.json';
 
   it.each([

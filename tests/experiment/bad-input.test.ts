@@ -142,7 +142,7 @@ describe('generated bad input', () => {
   });
 });
 
-describe('error output cannot be forged (issue 18)', () => {
+describe('error output cannot be forged', () => {
   // newline, CR, ANSI clear screen, OSC title + BEL, NUL, C1 CSI, DEL, bidi overrides and
   // isolates, zero width, line separator, BOM, an astral tag character
   const NASTY = ['\n', '\r', '\u001b[2J', '\u001b]0;pwned\u0007', '\u0000', '\u009b31m', '\u007f', '\u202e', '\u2066', '\u200b', '\u2028', '\ufeff', '\u{e0041}'];

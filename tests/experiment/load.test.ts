@@ -6,7 +6,7 @@ import { fromObject, load } from './helpers';
 const ISSUE_EXAMPLE = 'examples/pour-coloured-water.json';
 
 describe('parseExperiment', () => {
-  it('accepts the example from issue 2 and normalises it to SI', () => {
+  it('accepts the README example and normalises it to SI', () => {
     const e = load(ISSUE_EXAMPLE);
     expect(e.title).toBe('Pour coloured water into an empty beaker');
     expect(e.untilS).toBe(20);
@@ -31,7 +31,7 @@ describe('parseExperiment', () => {
     for (const f of files) expect(() => load(`examples/${f}`), f).not.toThrow();
   });
 
-  it('reads solutions, mixes and droppers (issue 5)', () => {
+  it('reads solutions, mixes and droppers', () => {
     const e = load('examples/titration-drips.json');
     const flask = e.containers[0];
     expect(flask.contents.parts).toEqual([{ solution: 'HCl', concM: 0.1, volume: expect.closeTo(25e-6, 12) }]);
