@@ -51,6 +51,11 @@ export class Heightfield {
   /** the active list in runs away from the walls and cells at a wall (buildSegments) */
   private readonly seg: Int32Array;
   private segCount = 0;
+  /** each active cell's column and row */
+  private readonly col: Int32Array;
+  private readonly row: Int32Array;
+  /** the mask changed since heights last zeroed the walls */
+  private wallsStale = true;
   activeCount = 0;
   /** radius of the active disc, m */
   radius = 0;
@@ -86,6 +91,8 @@ export class Heightfield {
     this.xFaces = new Int32Array(N);
     this.zFaces = new Int32Array(N);
     this.seg = new Int32Array(3 * N);
+    this.col = new Int32Array(N);
+    this.row = new Int32Array(N);
     this.xs = new Float64Array(n);
     this.zs = new Float64Array(n);
     for (let i = 0; i < n; i++) {
@@ -133,6 +140,11 @@ export class Heightfield {
     this.activeCount = count;
     buildNeighbourTables(mask, nx, nz, this.act, this.nbr, this.xFaces, this.zFaces);
     this.segCount = buildSegments(this.act, this.nbr, count, nx, this.seg);
+    for (let a = 0; a < count; a++) {
+      this.col[a] = this.act[a] % nx;
+      this.row[a] = (this.act[a] - this.col[a]) / nx;
+    }
+    this.wallsStale = true;
     this.removeMean();
   }
 
@@ -170,15 +182,12 @@ export class Heightfield {
     if (dx === 0 && dz === 0) return;
     this.eqX = sx;
     this.eqZ = sz;
-    const { nx, nz, xs, zs, mask, w, wPrev } = this;
-    for (let iz = 0; iz < nz; iz++) {
-      for (let ix = 0; ix < nx; ix++) {
-        const i = ix + nx * iz;
-        if (!mask[i]) continue;
-        const shift = dx * xs[ix] + dz * zs[iz];
-        w[i] -= shift;
-        wPrev[i] -= shift;
-      }
+    const { act, col, row, xs, zs, w, wPrev } = this;
+    for (let a = 0; a < this.activeCount; a++) {
+      const i = act[a];
+      const shift = dx * xs[col[a]] + dz * zs[row[a]];
+      w[i] -= shift;
+      wPrev[i] -= shift;
     }
     if (Math.abs(dx) + Math.abs(dz) > 1e-9) {
       this.sleeping = false;
@@ -299,18 +308,24 @@ export class Heightfield {
 
   /** heights = w + z_eq + extra over active cells (0 on walls), with the mean held at zero. */
   compose(): void {
-    const { nx, nz, xs, zs, mask, w, heights, extra } = this;
-    let sum = 0;
-    for (let iz = 0; iz < nz; iz++) {
-      for (let ix = 0; ix < nx; ix++) {
-        const i = ix + nx * iz;
-        const v = mask[i] ? w[i] + this.eqX * xs[ix] + this.eqZ * zs[iz] + extra[i] : 0;
-        heights[i] = v;
-        sum += v;
-      }
+    const { act, col, row, xs, zs, w, heights, extra } = this;
+    const count = this.activeCount;
+    // walls read 0; only cells the last re-mask closed can hold anything else
+    if (this.wallsStale) {
+      heights.fill(0);
+      this.wallsStale = false;
     }
-    const mean = sum / (this.activeCount || 1);
-    for (let i = 0; i < heights.length; i++) if (mask[i]) heights[i] -= mean;
+    const eqX = this.eqX;
+    const eqZ = this.eqZ;
+    let sum = 0;
+    for (let a = 0; a < count; a++) {
+      const i = act[a];
+      const v = w[i] + eqX * xs[col[a]] + eqZ * zs[row[a]] + extra[i];
+      heights[i] = v;
+      sum += v;
+    }
+    const mean = sum / (count || 1);
+    for (let a = 0; a < count; a++) heights[act[a]] -= mean;
   }
 
   /** A discrete wave energy: kinetic (z − z⁻)² plus potential gradient terms, m². */

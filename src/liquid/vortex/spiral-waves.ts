@@ -78,24 +78,24 @@ export class SpiralWaves {
     const Omega = 0.5 * w;
     const { rings, sectors, heights, phase } = this;
     const decay = pm.exp(-dt / WAVE_DAMPING_TIME);
-    for (let j = 0; j < heights.length; j++) heights[j] *= decay;
     // seed rate so that the coherent (core) amplitude settles at SEED_FRACTION of the dip
     const amp = aa > 0 ? SEED_FRACTION * dipDepth_m(w, aa, this.R) : 0;
     const seed = Math.min(MAX_AMPLITUDE, amp) * (1 - decay);
     this.seedPhase = wrap(this.seedPhase + Omega * dt);
     const dTheta = TWO_PI / sectors;
+    // one pass per ring: decay, then the seed, then the clamp, for each height
     for (let i = 0; i < rings; i++) {
       if (aa > 0) phase[i] = wrap(phase[i] + rankineAngularSpeed(this.ringRadius(i), Omega, aa) * dt);
+      const row = i * sectors;
       if (seed > 0) {
         const off = phase[i] - this.seedPhase;
         for (let j = 0; j < sectors; j++) {
-          heights[i * sectors + j] += seed * pm.cos(SEED_ARMS * (j * dTheta + off));
+          const h = heights[row + j] * decay + seed * pm.cos(SEED_ARMS * (j * dTheta + off));
+          heights[row + j] = Math.min(MAX_AMPLITUDE, Math.max(-MAX_AMPLITUDE, h));
         }
+      } else {
+        for (let j = 0; j < sectors; j++) heights[row + j] = Math.min(MAX_AMPLITUDE, Math.max(-MAX_AMPLITUDE, heights[row + j] * decay));
       }
-    }
-    for (let j = 0; j < heights.length; j++) {
-      const h = heights[j];
-      heights[j] = Math.min(MAX_AMPLITUDE, Math.max(-MAX_AMPLITUDE, h));
     }
   }
 
