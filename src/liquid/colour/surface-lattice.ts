@@ -339,6 +339,10 @@ export class SurfaceLattice {
    * index their neighbours directly, cells at a wall through the mirrored neighbour table
    * (the same neighbours, so the same values). */
   private diffuseField(src: Float64Array, dst: Float64Array, off: number, lx: number, lz: number, ly: number): void {
+    if (this.layers === 3) {
+      this.diffuseField3(src, dst, off, lx, lz, ly);
+      return;
+    }
     const { active, nbr, seg, n2, nx } = this;
     const segs = this.segCount;
     const last = this.layers - 1;
@@ -361,6 +365,47 @@ export class SurfaceLattice {
             const c = src[j];
             dst[j] = c + lx * (src[o + nbr[b]] + src[o + nbr[b + 1]] - 2 * c) + lz * (src[o + nbr[b + 2]] + src[o + nbr[b + 3]] - 2 * c) + ly * (src[j + up] + src[j + dn] - 2 * c);
           }
+        }
+      }
+    }
+  }
+
+  /** diffuseField for three layers (the surface's), a column of three cells at a time: each
+   * cell's value is read once for its own update and its vertical neighbours', and every
+   * update is the expression above with the mirror (a missing layer is the cell itself). */
+  private diffuseField3(src: Float64Array, dst: Float64Array, off: number, lx: number, lz: number, ly: number): void {
+    const { active, nbr, seg, n2, nx } = this;
+    const segs = this.segCount;
+    const m = off + n2;
+    const b2 = off + 2 * n2;
+    for (let s = 0; s < segs; s++) {
+      const a0 = seg[3 * s];
+      const a1 = seg[3 * s + 1];
+      if (seg[3 * s + 2] === 1) {
+        for (let i = active[a0], e = i + (a1 - a0); i < e; i++) {
+          const j0 = off + i;
+          const j1 = m + i;
+          const j2 = b2 + i;
+          const c0 = src[j0];
+          const c1 = src[j1];
+          const c2 = src[j2];
+          dst[j0] = c0 + lx * (src[j0 + 1] + src[j0 - 1] - 2 * c0) + lz * (src[j0 + nx] + src[j0 - nx] - 2 * c0) + ly * (c0 + c1 - 2 * c0);
+          dst[j1] = c1 + lx * (src[j1 + 1] + src[j1 - 1] - 2 * c1) + lz * (src[j1 + nx] + src[j1 - nx] - 2 * c1) + ly * (c0 + c2 - 2 * c1);
+          dst[j2] = c2 + lx * (src[j2 + 1] + src[j2 - 1] - 2 * c2) + lz * (src[j2 + nx] + src[j2 - nx] - 2 * c2) + ly * (c1 + c2 - 2 * c2);
+        }
+      } else {
+        for (let a = a0, b = 4 * a0; a < a1; a++, b += 4) {
+          const i = active[a];
+          const e = nbr[b];
+          const w = nbr[b + 1];
+          const n = nbr[b + 2];
+          const so = nbr[b + 3];
+          const c0 = src[off + i];
+          const c1 = src[m + i];
+          const c2 = src[b2 + i];
+          dst[off + i] = c0 + lx * (src[off + e] + src[off + w] - 2 * c0) + lz * (src[off + n] + src[off + so] - 2 * c0) + ly * (c0 + c1 - 2 * c0);
+          dst[m + i] = c1 + lx * (src[m + e] + src[m + w] - 2 * c1) + lz * (src[m + n] + src[m + so] - 2 * c1) + ly * (c0 + c2 - 2 * c1);
+          dst[b2 + i] = c2 + lx * (src[b2 + e] + src[b2 + w] - 2 * c2) + lz * (src[b2 + n] + src[b2 + so] - 2 * c2) + ly * (c1 + c2 - 2 * c2);
         }
       }
     }
@@ -444,6 +489,10 @@ export class SurfaceLattice {
    * are skipped. In a run away from the walls the faces are consecutive in the face lists.
    */
   private advectField(src: Float64Array, dst: Float64Array, off: number): void {
+    if (this.layers === 3) {
+      this.advectField3(src, dst, off);
+      return;
+    }
     const { n2, layers, nx, active, seg, cellFaces, xFaceOf, zFaceOf, cFx, cFz } = this;
     const segs = this.segCount;
     for (let l = 0; l < layers; l++) {
@@ -494,6 +543,96 @@ export class SurfaceLattice {
             }
             dst[j] = v;
           }
+        }
+      }
+    }
+  }
+
+  /** advectField for three layers (the surface's), a column at a time: a face's Courant number
+   * and upwind cell are read once for the three cells above each other; each layer's value
+   * takes the same additions in the same order as above. */
+  private advectField3(src: Float64Array, dst: Float64Array, off: number): void {
+    const { n2, nx, active, seg, cellFaces, xFaceOf, zFaceOf, cFx, cFz } = this;
+    const segs = this.segCount;
+    const m = off + n2;
+    const b2 = off + 2 * n2;
+    for (let s = 0; s < segs; s++) {
+      const a0 = seg[3 * s];
+      const a1 = seg[3 * s + 1];
+      if (seg[3 * s + 2] === 1) {
+        const i0 = active[a0];
+        let fw = xFaceOf[i0 - 1];
+        let fs = zFaceOf[i0 - nx];
+        let fn = zFaceOf[i0];
+        for (let i = i0, e = i0 + (a1 - a0); i < e; i++, fw++, fs++, fn++) {
+          const cw = cFx[fw];
+          const ce = cFx[fw + 1];
+          const cs = cFz[fs];
+          const cn = cFz[fn];
+          const dw = cw > 0 ? i - 1 : i;
+          const de = ce > 0 ? i : i + 1;
+          const ds = cs > 0 ? i - nx : i;
+          const dn = cn > 0 ? i : i + nx;
+          let v = src[off + i];
+          v += cw * src[off + dw];
+          v -= ce * src[off + de];
+          v += cs * src[off + ds];
+          v -= cn * src[off + dn];
+          dst[off + i] = v;
+          v = src[m + i];
+          v += cw * src[m + dw];
+          v -= ce * src[m + de];
+          v += cs * src[m + ds];
+          v -= cn * src[m + dn];
+          dst[m + i] = v;
+          v = src[b2 + i];
+          v += cw * src[b2 + dw];
+          v -= ce * src[b2 + de];
+          v += cs * src[b2 + ds];
+          v -= cn * src[b2 + dn];
+          dst[b2 + i] = v;
+        }
+      } else {
+        for (let a = a0, b = 4 * a0; a < a1; a++, b += 4) {
+          const i = active[a];
+          let v0 = src[off + i];
+          let v1 = src[m + i];
+          let v2 = src[b2 + i];
+          let f = cellFaces[b];
+          if (f >= 0) {
+            const c = cFx[f];
+            const d = c > 0 ? i - 1 : i;
+            v0 += c * src[off + d];
+            v1 += c * src[m + d];
+            v2 += c * src[b2 + d];
+          }
+          f = cellFaces[b + 1];
+          if (f >= 0) {
+            const c = cFx[f];
+            const d = c > 0 ? i : i + 1;
+            v0 -= c * src[off + d];
+            v1 -= c * src[m + d];
+            v2 -= c * src[b2 + d];
+          }
+          f = cellFaces[b + 2];
+          if (f >= 0) {
+            const c = cFz[f];
+            const d = c > 0 ? i - nx : i;
+            v0 += c * src[off + d];
+            v1 += c * src[m + d];
+            v2 += c * src[b2 + d];
+          }
+          f = cellFaces[b + 3];
+          if (f >= 0) {
+            const c = cFz[f];
+            const d = c > 0 ? i : i + nx;
+            v0 -= c * src[off + d];
+            v1 -= c * src[m + d];
+            v2 -= c * src[b2 + d];
+          }
+          dst[off + i] = v0;
+          dst[m + i] = v1;
+          dst[b2 + i] = v2;
         }
       }
     }
