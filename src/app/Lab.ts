@@ -13,9 +13,8 @@ import type { I18n } from '../i18n/index';
 import { type BenchLayout, benchModel, PARTICLE_CAPACITY, ROD_REST } from '../lab/bench-layout';
 import { primaryDensities } from '../lab/lab-builder';
 import type { LabModel } from '../lab/LabModel';
-import { BENCH, HOTPLATE, type Label, LAB_OFFSET, ROD, SINK, TOWEL, WASH_BOTTLE } from '../lab/layout';
-import { PLATE_HALF_WIDTH } from '../lab/solids-lab';
-import { hotplateMesh, setSolidCoating, setSolidSize, solidMesh } from '../view/solidsView';
+import { BENCH, type Label, LAB_OFFSET, ROD, SINK, TOWEL, WASH_BOTTLE } from '../lab/layout';
+import { setSolidCoating, setSolidSize, solidMesh } from '../view/solidsView';
 import { TOWEL_CAPACITY } from '../liquid/films/towel';
 import { setTowelWetness, towelMesh } from '../view/towelMesh';
 import { MAX_FRAME_DT } from '../liquid/clock';
@@ -24,13 +23,7 @@ import { COLOUR_CHANNELS } from '../liquid/mixing';
 import { Quat } from '../liquid/math/quat';
 import { Vec3 } from '../liquid/math/vec3';
 import type { LiquidWorld } from '../liquid/world';
-import { InstrumentsView } from '../view/instrumentsView';
-import { InversionView } from '../view/inversionView';
-import { hasStopper } from '../lab/vol-flask';
-import { BubblesView } from '../view/bubblesView';
-import { HeaterView } from '../view/heaterView';
-import { InstrumentControl } from '../input/InstrumentControl';
-import { StopcockControl, type StopcockTarget } from '../input/StopcockControl';
+import type { BuretteViewPart } from '../view/apparatus/burette';
 import { DesktopInput, type Opening } from '../input/DesktopInput';
 import { Grabbables } from '../input/Grabbables';
 import { OrbitCamera } from '../input/OrbitCamera';
@@ -39,13 +32,12 @@ import { XRTools } from '../input/XRTools';
 import type { ComfortSource } from '../input/benchHeight';
 import { LabView, type QualitySource } from '../view/LabView';
 import { bench, dropperBottle, glassRod, relabel, testTubeRack, washBottle } from '../view/props';
+import { ApparatusParts } from './apparatusParts';
 import { FrameStats } from './FrameStats';
 import { Hud } from './hud';
 import type { AccessPart, LabPorts } from './labPorts';
 import { ConfirmDialog } from './persist/ConfirmDialog';
 
-/** the settings a hot plate's HUD button steps through, °C (null: off) */
-const HOTPLATE_STEPS: readonly (number | null)[] = [null, 100, 200, 300];
 export class Lab implements LabPorts {
   readonly model: LabModel;
   /** primary densities (per linear-RGB channel) of every primary: the bottles' colour dots and the particles' colours */
@@ -54,15 +46,8 @@ export class Lab implements LabPorts {
   /** after the bench was reset (the autosave saves) */
   onReset: (() => void) | null = null;
   private dialog: ConfirmDialog | null = null;
-  /** the pH meters, thermometers and pH strips drawn, when the bench has any */
-  private instrumentsView: InstrumentsView | null = null;
-  /** the stoppered flasks drawn turning over when the model inverts them */
-  private inversionView: InversionView | null = null;
-  /** the hot plates' heaters drawn, and each plate's HUD button */
-  private heaterView: HeaterView | null = null;
-  private readonly heaterButtons: [string, HTMLButtonElement][] = [];
-  /** gas bubbles, the froth of their hold-up and the delivery tubes; null where no liquid can release a gas */
-  private bubblesView: BubblesView | null = null;
+  /** each kind of apparatus' view, input and description parts (src/{view,input,ui}/apparatus) */
+  readonly apparatus: ApparatusParts;
   /** lab seconds per wall second (a scripted replay runs faster; fixed steps keep the physics the same) */
   timeScale = 1;
   /** frames advance by 1/frameClock_Hz s each, whatever the display's rate (?frameclock, the
@@ -79,8 +64,6 @@ export class Lab implements LabPorts {
   private last = 0;
   private readonly startedAt = performance.now();
   private readonly openingsList: Opening[] = [];
-  /** the burettes' stopcock handles (the mouse's, the controllers' and the hands') */
-  readonly stopcocks: StopcockTarget[] = [];
   private firstFrame!: () => void;
   readonly firstFrameDone = new Promise<void>((r) => (this.firstFrame = r));
 
@@ -98,6 +81,28 @@ export class Lab implements LabPorts {
     this.view.particles.setPrimaryDensities(this.od, COLOUR_CHANNELS);
     this.grabbables = new Grabbables(this.model);
     this.buildScene();
+    // the kinds' parts, before the desktop input: a kind's canvas control sees a pointer first
+    const v = this.view;
+    const world = this.world;
+    this.apparatus = new ApparatusParts(
+      this.model,
+      v,
+      {
+        model: this.model,
+        dom: v.domElement,
+        camera: v.camera,
+        glassAt: (x, y) => {
+          const r = v.domElement.getBoundingClientRect();
+          const id = v.pick(((x - r.left) / Math.max(1, r.width)) * 2 - 1, 1 - ((y - r.top) / Math.max(1, r.height)) * 2);
+          return id !== null && world.hasContainer(id) ? id : null;
+        },
+        bufferOf: (glass) => this.bufferOf(glass),
+        addButton: (key, id, onClick) => this.hud.addButton(key, id, onClick),
+        t: i18n.t,
+      },
+      { model: this.model, t: i18n.t, nameOf: (id) => this.nameOf(id) },
+    );
+    this.buildProps();
     // a bench with a burette is looked at higher up, so its scale is in view; with a
     // funnel to fill it through, higher still and from further back, so the funnel is in view too
     const funnel = this.model.funnels.length > 0 && this.model.burettes.size > 0;
@@ -114,17 +119,7 @@ export class Lab implements LabPorts {
     i18n.onChange(() => this.relabel());
     this.desktop = new DesktopInput(this.view, this.grabbables, orbit, actions, () => this.openings());
     this.xr = new XRInput(this.view.renderer.xr, this.grabbables, actions, LAB_OFFSET, this.view.scene, prefs);
-    this.xr.tools = new XRTools({
-      stopcocks: this.stopcocks,
-      openOf: (id) => this.model.burettes.get(id)?.open ?? 0,
-      setOpen: (id, o) => void this.model.setStopcock(id, o),
-      pipetteOf: (id) => {
-        const p = this.model.pipettes.get(id);
-        return p ? { mode: p.mode, volume: this.world.container(id).volume, mark: p.markVolume } : null;
-      },
-      setSuction: (id, mode) => void this.model.setSuction(id, mode),
-      invert: (id) => this.model.invert(id),
-    });
+    this.xr.tools = new XRTools(this.apparatus.xrTools());
     this.view.renderer.xr.addEventListener('sessionstart', () => {
       this.access?.setDown();
       this.desktop.release();
@@ -154,6 +149,11 @@ export class Lab implements LabPorts {
     return this.model.world;
   }
 
+  /** the burettes' stopcock handles (the mouse's, the controllers' and the hands') */
+  get stopcocks(): BuretteViewPart['stopcocks'] {
+    return this.apparatus.drawnOf<BuretteViewPart>('burettes')?.stopcocks ?? [];
+  }
+
   /** Access joins the frame (its keyboard pose, focus ring and live region) and the releases. */
   attach(access: AccessPart): void {
     this.access = access;
@@ -163,7 +163,6 @@ export class Lab implements LabPorts {
     const v = this.view;
     v.addStatic(bench(BENCH, SINK.min, SINK.max, SINK.faucet));
     v.addStatic(testTubeRack(0.16, -0.16, 3, 0.04));
-    const t = this.i18n.t;
     const solidRGB = new Float32Array(SYSTEM.solidIds.length * 3).fill(0.8);
     SYSTEM.solidIds.forEach((id, i) => {
       const s = SOLIDS.find((x) => x.id === id);
@@ -182,46 +181,12 @@ export class Lab implements LabPorts {
       if (inner) v.addFilm(c.id, inner.film, 'inner');
     });
     v.attachPuddle(this.world.wet.puddle, this.model.chemistry.puddle);
-    // stoppered volumetric flasks: drawn turning over each time the model inverts one
-    const flasks = new Map<string, { group: import('three').Object3D; height: number }>();
-    for (const c of this.world.containers) {
-      const m = v.containers.get(c.id);
-      if (m && hasStopper(c.shape)) flasks.set(c.id, { group: m.group, height: c.shape.profile.height });
-    }
-    if (flasks.size) this.inversionView = new InversionView(flasks, (id) => this.model.inversions.get(id) ?? 0);
-    // burettes' stopcocks: drawn, and turned by the wheel or a drag on the handle
-    const stopcocks = this.stopcocks;
-    for (const b of this.model.burettes.values()) {
-      const mesh = v.addStopcock(b);
-      if (mesh) stopcocks.push({ id: b.id, handle: mesh.group });
-    }
-    if (this.model.chemistry.rates && this.model.chemistry.rates.gases.length > 0) {
-      this.bubblesView = new BubblesView(this.model);
-      v.addStatic(this.bubblesView.group);
-    }
-    // the instruments: the meter's display and probe, the strips and their chart
-    const inst = this.model.instruments;
-    if (inst.meters.size + inst.thermometers.size + inst.strips.size > 0) {
-      const world = this.world;
-      this.instrumentsView = new InstrumentsView({ instruments: inst, glassPoint: (id, l, out) => world.hasContainer(id) && !!world.container(id).toWorld(l, out) });
-      v.addStatic(this.instrumentsView.group);
-      const m = this.model;
-      new InstrumentControl(v.domElement, v.camera, this.instrumentsView.targets, {
-        glassAt: (x, y) => {
-          const r = v.domElement.getBoundingClientRect();
-          const id = v.pick(((x - r.left) / Math.max(1, r.width)) * 2 - 1, 1 - ((y - r.top) / Math.max(1, r.height)) * 2);
-          return id !== null && world.hasContainer(id) ? id : null;
-        },
-        probeIn: (id) => (inst.meters.get(id) ?? inst.thermometers.get(id))?.in ?? null,
-        setProbe: (id, glass) => void m.setProbe(id, glass),
-        calibrate: (id) => {
-          const b = this.bufferOf(inst.meters.get(id)?.in ?? null);
-          if (b !== null) m.calibrateMeter(id, b);
-        },
-        dip: (id, glass) => void m.dip(id, glass),
-      });
-    }
-    if (stopcocks.length) new StopcockControl(v.domElement, v.camera, stopcocks, (id) => this.model.burettes.get(id)?.open ?? 0, (id, o) => void this.model.setStopcock(id, o));
+  }
+
+  /** The props: the rod, the dropper bottles, the wash bottle, the towel and the solids. */
+  private buildProps(): void {
+    const v = this.view;
+    const t = this.i18n.t;
     const rodId = this.layout.rodId;
     v.addProp(rodId, glassRod(ROD.length, ROD.radius, rodId), true);
     this.names.set(rodId, ROD.name);
@@ -253,31 +218,7 @@ export class Lab implements LabPorts {
       this.model.poseOf(b.id, p, q);
       this.grabbables.add({ id: b.id, name: this.text(label), kind: 'solid', position: p, orientation: q, grabHeight: 0 });
     }
-    // the hot plates and their stirrers
-    for (const p of this.model.stirrers.plates.values()) {
-      const m = hotplateMesh(p.id, PLATE_HALF_WIDTH, p.id === HOTPLATE.id ? HOTPLATE.thickness : Math.max(0.004, p.position.y));
-      m.position.set(p.position.x, p.position.y, p.position.z);
-      v.addStatic(m);
-    }
-    // the heaters: the glow, lamp and display; a HUD button per plate steps its setting
-    // off → 100 → 200 → 300 °C → off (a button: mouse and keyboard alike)
-    if (this.model.heaters.plates.size) {
-      this.heaterView = new HeaterView(this.model.heaters);
-      v.addStatic(this.heaterView.group);
-    }
     this.syncProps();
-  }
-
-  /** One HUD button per hot plate (the HUD exists only after the scene is built). */
-  private addHeaterButtons(): void {
-    for (const id of this.model.heaters.plates.keys()) {
-      const b = this.hud.addButton('hud.button.hotplate', `hotplate-${id}`, () => {
-        const now = this.model.heaters.plates.get(id)?.set_C ?? null;
-        const i = HOTPLATE_STEPS.indexOf(now);
-        this.model.setHotplate(id, HOTPLATE_STEPS[(i + 1) % HOTPLATE_STEPS.length]);
-      });
-      this.heaterButtons.push([id, b]);
-    }
   }
 
   /** A dropper bottle's label: the reagent's name and its concentration. */
@@ -410,19 +351,7 @@ export class Lab implements LabPorts {
     const a1 = performance.now();
     this.syncProps();
     this.view.sync(this.world.particles, Math.min(dt, MAX_FRAME_DT));
-    this.inversionView?.sync(Math.min(dt, MAX_FRAME_DT) * this.timeScale);
-    this.instrumentsView?.sync();
-    if (this.heaterView) {
-      this.heaterView.sync(this.model.time);
-      if (!this.heaterButtons.length) this.addHeaterButtons();
-      const t = this.i18n.t;
-      for (const [id, b] of this.heaterButtons) {
-        const set = this.model.heaters.plates.get(id)?.set_C ?? null;
-        const label = t('hud.hotplate', { state: set === null ? t('hud.hotplateOff') : `${Math.round(set)} °C` });
-        if (b.textContent !== label) b.textContent = label;
-      }
-    }
-    this.bubblesView?.sync(Math.min(dt, MAX_FRAME_DT) * this.timeScale);
+    this.apparatus.sync({ labDt: Math.min(dt, MAX_FRAME_DT) * this.timeScale, time: this.model.time });
     this.updateHud();
     const js = performance.now() - t0;
     this.stats.js.push(js);

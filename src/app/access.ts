@@ -10,14 +10,14 @@
 
 import type { Grabbable } from '../input/Grabbables';
 import { KeyboardInput } from '../input/KeyboardInput';
-import { InstrumentKeys } from '../input/InstrumentKeys';
+import type { ApparatusKeys } from '../input/apparatus/kind';
 import { colourWords } from '../ui/colourNames';
 import { LANGUAGES } from '../i18n/index';
 import { SINK } from '../lab/layout';
 import type { LabReport } from '../lab/report';
 import type { PreferencesStore } from './preferences';
 import { type BenchList, mountBenchList } from '../ui/BenchList';
-import { containerContents, containerState, ReportWatcher, solidState } from '../ui/describe';
+import { containerContents, containerState, ReportWatcher } from '../ui/describe';
 import { type FocusRing, mountFocusRing } from '../ui/FocusRing';
 import { type LiveRegion, mountLiveRegion } from '../ui/LiveRegion';
 import { mountPreferencesDialog, type PreferencesDialog } from '../ui/PreferencesDialog';
@@ -46,8 +46,8 @@ const DESCRIBE_EVERY_S = 0.25;
 
 export class Access implements AccessPart {
   readonly keyboard: KeyboardInput;
-  /** P, K, M, U, G: the pH meter, its calibration, the readings, the strips, the thermometer */
-  readonly instrumentKeys: InstrumentKeys;
+  /** the kinds of apparatus' own keys (the instruments' P, K, M, U, G; src/input/apparatus) */
+  private readonly kindKeys: Required<ApparatusKeys>;
   readonly live: LiveRegion;
   readonly bench: BenchList;
   readonly prefsDialog: PreferencesDialog;
@@ -74,46 +74,20 @@ export class Access implements AccessPart {
     this.ring = mountFocusRing(root);
     this.watcher = new ReportWatcher(t, (id) => lab.nameOf(id));
     const sink = { x: (SINK.min[0] + SINK.max[0]) / 2, z: (SINK.min[2] + SINK.max[2]) / 2 };
+    this.kindKeys = lab.apparatus.keys({
+      say: (text, key) => this.live.say(text, key),
+      t,
+      nameOf: (id) => lab.nameOf(id),
+      isGlass: (id) => lab.world.hasContainer(id),
+      colourWords: (hex) => colourWords(hex, t),
+    });
     this.keyboard = new KeyboardInput(lab.grabbables, () => lab.openings(), sink, {
       drop: (id) => lab.model.drop(id),
       squeeze: (id, on) => void lab.model.setSqueezing(id, on),
       say: (text, key) => this.live.say(text, key),
       t,
       nameOf: (id) => lab.nameOf(id),
-      stopcockOf: (id) => {
-        const b = lab.model.burettes.get(id);
-        return b ? { open: b.open, drops: b.drops } : null;
-      },
-      setStopcock: (id, open) => void lab.model.setStopcock(id, open),
-      pipetteOf: (id) => {
-        const p = lab.model.pipettes.get(id);
-        return p ? { mode: p.mode } : null;
-      },
-      setSuction: (id, mode) => void lab.model.setSuction(id, mode),
-    });
-    const inst = lab.model.instruments;
-    this.instrumentKeys = new InstrumentKeys({
-      meter: () => inst.meters.keys().next().value ?? null,
-      thermometer: () => inst.thermometers.keys().next().value ?? null,
-      strips: () => inst.strips.keys().next().value ?? null,
-      probeIn: (id) => (inst.meters.get(id) ?? inst.thermometers.get(id))?.in ?? null,
-      setProbe: (id, glass) => lab.model.setProbe(id, glass),
-      bufferOf: (glass) => lab.bufferOf(glass),
-      calibrate: (id, b) => lab.model.calibrateMeter(id, b),
-      dip: (id, glass) => lab.model.dip(id, glass),
-      meterReading: (id) => {
-        const m = lab.model.report().instruments?.ph_meters[id];
-        return m ? { pH: m.pH, calibrated: m.calibrated } : null;
-      },
-      temperature: (id) => lab.model.report().instruments?.thermometers[id]?.temperature_C ?? null,
-      strip: (id) => {
-        const s = lab.model.report().instruments?.ph_strips[id];
-        return s ? { colour: colourWords(s.color, t), chart_pH: s.chart_pH } : null;
-      },
-      say: (text, key) => this.live.say(text, key),
-      t,
-      nameOf: (id) => lab.nameOf(id),
-      isGlass: (id) => lab.world.hasContainer(id),
+      ...this.kindKeys.keyboard,
     });
     const order = [...lab.grabbables.all()].sort((a, b) => a.restPosition.x - b.restPosition.x || a.restPosition.z - b.restPosition.z).map((g) => g.id);
     this.bench = mountBenchList(root, {
@@ -125,7 +99,7 @@ export class Access implements AccessPart {
           this.live.say(this.label(id), 'describe');
           return true;
         }
-        if (down && this.keyboard.held === null && this.instrumentKeys.key(id, e)) return true;
+        if (down && this.keyboard.held === null && this.kindKeys.key(id, e)) return true;
         if (down && this.keyboard.held === null && (e.key === 'Enter' || e.key === ' ')) lab.desktop.release();
         return this.keyboard.key(id, e, down);
       },
@@ -180,13 +154,9 @@ export class Access implements AccessPart {
     const t = this.lab.i18n.t;
     const c = this.report?.containers[id];
     let s = c ? containerState(g.name, c, t) : g.name;
-    // a funnel standing in a burette's top; a solid's place, melt and copper
-    if (c?.stands_in) s += t('a11y.separator') + t('a11y.standsIn', { target: this.lab.nameOf(c.stands_in) });
-    const body = g.kind === 'solid' ? this.report?.solids[id] : undefined;
-    const bs = body ? solidState(body, t, (x) => this.lab.nameOf(x)) : '';
-    if (bs) s += t('a11y.separator') + bs;
-    const burette = this.lab.model.burettes.get(id);
-    if (burette) s += t('a11y.separator') + (burette.open > 0 ? t('a11y.stopcockOpenState', { pct: Math.round(burette.open * 100) }) : t('a11y.stopcockClosedState'));
+    // what the kinds of apparatus say of it: a funnel's seat, a solid's place and melt, a stopcock (src/ui/apparatus)
+    for (const k of this.lab.apparatus.state(id, this.report)) s += t('a11y.separator') + k;
+    const under = this.lab.apparatus.saysWhatIsUnder(id);
     if (this.keyboard.held === g) {
       s += t('a11y.separator') + t('a11y.heldState', { where: this.keyboard.whereWords() });
       // held over a glass: what that glass holds, so the learner hears it change drop by drop
@@ -195,11 +165,11 @@ export class Access implements AccessPart {
       if (tc) s += t('a11y.targetHolds', { state: containerContents(tc, t) });
     }
     else if (g.held) s += t('a11y.separator') + t('a11y.heldElsewhere');
-    else if (g.hovering || g.kind === 'rod' || burette) {
+    else if (g.hovering || g.kind === 'rod' || under) {
       const over = this.overOf(g);
       if (over) s += t('a11y.separator') + t('a11y.over', { target: this.lab.nameOf(over) });
       // a burette on its stand: what the flask under it holds, so the learner hears the end point come
-      const tc = over && burette ? this.report?.containers[over] : undefined;
+      const tc = over && under ? this.report?.containers[over] : undefined;
       if (tc) s += t('a11y.targetHolds', { state: containerContents(tc, t) });
     }
     return s;
@@ -215,7 +185,7 @@ export class Access implements AccessPart {
     const t = this.lab.i18n.t;
     this.report = this.lab.model.report();
     const items = [...this.lab.grabbables.all()].sort((a, b) => a.position.x - b.position.x || a.position.z - b.position.z).map((g) => this.label(g.id));
-    return [t('a11y.summaryIntro', { n: items.length }), items.join('; '), t(this.lab.model.tapOn ? 'a11y.tapOn' : 'a11y.tapOff')].join(' ');
+    return [t('a11y.summaryIntro', { n: items.length }), items.join('; '), ...this.lab.apparatus.summary(this.report)].join(' ');
   }
 
   /** Per frame: the keyboard's pose, the focus ring, and every DESCRIBE_EVERY_S the report's changes. */

@@ -8,6 +8,8 @@ import type { LabModel } from '../lab/LabModel';
 import type { DesktopInput, Opening } from '../input/DesktopInput';
 import type { Grabbables } from '../input/Grabbables';
 import type { XRInput } from '../input/XRInput';
+import type { ApparatusKeyContext, ApparatusKeys } from '../input/apparatus/kind';
+import type { LabReport } from '../lab/report';
 import type { LiquidWorld } from '../liquid/world';
 import type { LabView } from '../view/LabView';
 import type { Hud } from './hud';
@@ -30,6 +32,20 @@ export interface LabPorts {
   bufferOf(glass: string | null): number | null;
   /** the object the mouse or a VR hand holds, or null */
   heldId(): string | null;
+  /** the kinds of apparatus' keys and words (src/app/apparatusParts.ts) */
+  readonly apparatus: ApparatusPorts;
+}
+
+/** What access asks of the kinds of apparatus: their keys, and their words in labels and the summary. */
+export interface ApparatusPorts {
+  /** the kinds' keys, built with access's live region */
+  keys(ctx: ApparatusKeyContext): Required<ApparatusKeys>;
+  /** what the kinds add to one object's label, from the latest report */
+  state(id: string, report: LabReport | null): string[];
+  /** whether a kind says what this object stands over even while nobody moves it */
+  saysWhatIsUnder(id: string): boolean;
+  /** the kinds' closing sentences of the scene summary */
+  summary(report: LabReport): string[];
 }
 
 /** What the lab's frame and its releases call on access. */

@@ -2,12 +2,17 @@
 // state ("Beaker 250 mL, 150 mL, blue, pH 4.4"), the scene summary, and the ReportWatcher,
 // which turns changes between reports into short responses for the live region — "poured
 // 42 mL into Beaker 100 mL", "the solution turned pink", "a yellow precipitate forms",
-// "pH 8.3" — one per change, not one per frame (a pour is said when it ends).
+// "pH 8.3" — one per change, not one per frame (a pour is said when it ends). What is particular
+// to a kind of apparatus (a stopcock, a solid, a funnel's seat) is said by its module in
+// src/ui/apparatus/.
 
 import { SOLIDS } from '../chem/index';
 import type { LabContainerReport, LabReport } from '../lab/report';
-import type { SolidReport } from '../lab/solids-lab';
 import { colourWords } from './colourNames';
+import { fmtVolume } from './volumeText';
+
+// a solid body's state is the solids kind's description (src/ui/apparatus/solids.ts)
+export { solidState } from './apparatus/solids';
 
 export type Translate = (key: string, values?: Record<string, string | number>) => string;
 
@@ -28,10 +33,6 @@ const POUR_END_S = 0.8;
 /** a colour is said once it has held this long, lab s */
 const COLOUR_HOLD_S = 0.5;
 const PH_STEP = 0.5;
-
-function fmtVolume(v: number): string {
-  return v >= 10 ? v.toFixed(0) : v >= 1 ? v.toFixed(1) : v.toFixed(2);
-}
 
 function totalSolids(c: LabContainerReport): number {
   let s = 0;
@@ -78,21 +79,6 @@ export function containerContents(c: LabContainerReport, t: Translate): string {
     if (c.smell?.includes('ammonia')) parts.push(t('a11y.smellAmmonia'));
   }
   if (c.tilt_deg > 20) parts.push(t('a11y.tiltedState', { deg: Math.round(c.tilt_deg) }));
-  return parts.join(t('a11y.separator'));
-}
-
-/** a metal is described as coppered from this much plated copper, mg */
-const COPPERED_MG = 0.5;
-
-/**
- * A solid body's state: where it is — in which glass, floating or on the bottom — how
- * much of an ice cube has melted, and the copper plated on a metal. `nameOf` names a glass.
- */
-export function solidState(b: SolidReport, t: Translate, nameOf: (id: string) => string): string {
-  const parts: string[] = [];
-  if (b.in) parts.push(t(b.submerged_fraction > 0 && b.submerged_fraction < 0.995 ? 'a11y.floatingIn' : 'a11y.inGlass', { target: nameOf(b.in) }));
-  if (b.melted_mL >= 0.05) parts.push(t('a11y.melted', { volume: fmtVolume(b.melted_mL) }));
-  if (b.deposit_mg >= COPPERED_MG) parts.push(t('a11y.coppered'));
   return parts.join(t('a11y.separator'));
 }
 

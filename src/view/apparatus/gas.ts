@@ -1,0 +1,15 @@
+// Gas bubbles, the froth of their hold-up and the delivery tubes (src/view/bubblesView.ts),
+// on a bench where some liquid can release a gas. Units: m, s.
+
+import { BubblesView } from '../bubblesView';
+import type { ApparatusView } from './kind';
+
+export const gasView: ApparatusView = {
+  name: 'gas',
+  build({ model, scene }) {
+    if (!model.chemistry.rates || model.chemistry.rates.gases.length === 0) return null;
+    const view = new BubblesView(model);
+    scene.addStatic(view.group);
+    return { sync: (f) => view.sync(f.labDt) };
+  },
+};
