@@ -343,6 +343,10 @@ export class SurfaceLattice {
       this.diffuseField3(src, dst, off, lx, lz, ly);
       return;
     }
+    if (this.layers === 1) {
+      this.diffuseField1(src, dst, off, lx, lz, ly);
+      return;
+    }
     const { active, nbr, seg, n2, nx } = this;
     const segs = this.segCount;
     const last = this.layers - 1;
@@ -370,6 +374,28 @@ export class SurfaceLattice {
     }
   }
 
+  /** diffuseField for one layer (the interior plane's): both vertical neighbours are the cell itself. */
+  private diffuseField1(src: Float64Array, dst: Float64Array, off: number, lx: number, lz: number, ly: number): void {
+    const { active, nbr, seg, nx } = this;
+    const segs = this.segCount;
+    for (let s = 0; s < segs; s++) {
+      const a0 = seg[3 * s];
+      const a1 = seg[3 * s + 1];
+      if (seg[3 * s + 2] === 1) {
+        for (let j = off + active[a0], e = j + (a1 - a0); j < e; j++) {
+          const c = src[j];
+          dst[j] = c + lx * (src[j + 1] + src[j - 1] - 2 * c) + lz * (src[j + nx] + src[j - nx] - 2 * c) + ly * (c + c - 2 * c);
+        }
+      } else {
+        for (let a = a0, b = 4 * a0; a < a1; a++, b += 4) {
+          const j = off + active[a];
+          const c = src[j];
+          dst[j] = c + lx * (src[off + nbr[b]] + src[off + nbr[b + 1]] - 2 * c) + lz * (src[off + nbr[b + 2]] + src[off + nbr[b + 3]] - 2 * c) + ly * (c + c - 2 * c);
+        }
+      }
+    }
+  }
+
   /** diffuseField for three layers (the surface's), a column of three cells at a time: each
    * cell's value is read once for its own update and its vertical neighbours', and every
    * update is the expression above with the mirror (a missing layer is the cell itself). */
@@ -382,16 +408,30 @@ export class SurfaceLattice {
       const a0 = seg[3 * s];
       const a1 = seg[3 * s + 1];
       if (seg[3 * s + 2] === 1) {
-        for (let i = active[a0], e = i + (a1 - a0); i < e; i++) {
+        // along the run, each layer's west, centre and east values slide one cell at a time
+        let i = active[a0];
+        let w0 = src[off + i - 1];
+        let w1 = src[m + i - 1];
+        let w2 = src[b2 + i - 1];
+        let c0 = src[off + i];
+        let c1 = src[m + i];
+        let c2 = src[b2 + i];
+        for (const e = i + (a1 - a0); i < e; i++) {
           const j0 = off + i;
           const j1 = m + i;
           const j2 = b2 + i;
-          const c0 = src[j0];
-          const c1 = src[j1];
-          const c2 = src[j2];
-          dst[j0] = c0 + lx * (src[j0 + 1] + src[j0 - 1] - 2 * c0) + lz * (src[j0 + nx] + src[j0 - nx] - 2 * c0) + ly * (c0 + c1 - 2 * c0);
-          dst[j1] = c1 + lx * (src[j1 + 1] + src[j1 - 1] - 2 * c1) + lz * (src[j1 + nx] + src[j1 - nx] - 2 * c1) + ly * (c0 + c2 - 2 * c1);
-          dst[j2] = c2 + lx * (src[j2 + 1] + src[j2 - 1] - 2 * c2) + lz * (src[j2 + nx] + src[j2 - nx] - 2 * c2) + ly * (c1 + c2 - 2 * c2);
+          const e0 = src[j0 + 1];
+          const e1 = src[j1 + 1];
+          const e2 = src[j2 + 1];
+          dst[j0] = c0 + lx * (e0 + w0 - 2 * c0) + lz * (src[j0 + nx] + src[j0 - nx] - 2 * c0) + ly * (c0 + c1 - 2 * c0);
+          dst[j1] = c1 + lx * (e1 + w1 - 2 * c1) + lz * (src[j1 + nx] + src[j1 - nx] - 2 * c1) + ly * (c0 + c2 - 2 * c1);
+          dst[j2] = c2 + lx * (e2 + w2 - 2 * c2) + lz * (src[j2 + nx] + src[j2 - nx] - 2 * c2) + ly * (c1 + c2 - 2 * c2);
+          w0 = c0;
+          w1 = c1;
+          w2 = c2;
+          c0 = e0;
+          c1 = e1;
+          c2 = e2;
         }
       } else {
         for (let a = a0, b = 4 * a0; a < a1; a++, b += 4) {

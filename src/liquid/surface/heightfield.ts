@@ -247,10 +247,16 @@ export class Heightfield {
         const a0 = seg[3 * g];
         const a1 = seg[3 * g + 1];
         if (seg[3 * g + 2] === 1) {
-          for (let i = act[a0], e = i + (a1 - a0); i < e; i++) {
-            const zc = w[i] - mc;
+          // along the run, the west, centre and east values slide one cell at a time
+          let i = act[a0];
+          let zw = w[i - 1] - mc;
+          let zc = w[i] - mc;
+          for (const e = i + (a1 - a0); i < e; i++) {
+            const ze = w[i + 1] - mc;
             const zp = wPrev[i] - mp - mc;
-            let z = zc + damp * (zc - zp) + c2 * (w[i + 1] - mc + (w[i - 1] - mc) + (w[i + nx] - mc) + (w[i - nx] - mc) - 4 * zc);
+            let z = zc + damp * (zc - zp) + c2 * (ze + zw + (w[i + nx] - mc) + (w[i - nx] - mc) - 4 * zc);
+            zw = zc;
+            zc = ze;
             if (z > lim) z = lim;
             else if (z < -lim) z = -lim;
             else if (Number.isNaN(z)) z = 0;

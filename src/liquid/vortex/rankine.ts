@@ -64,6 +64,12 @@ export function fillDipField(
   g = G,
 ): number {
   const aa = R > 0 ? Math.min(a, R) : a;
+  // rankineHeight's constants, worked out once (the same expressions, so the same values); a
+  // cell's radius is finite, so only these decide whether the height is 0
+  const valid = Number.isFinite(omega) && aa > 0 && Number.isFinite(aa) && g > 0;
+  const k = (omega * omega) / (8 * g);
+  const inner = 2 * aa * aa;
+  const outer = -k * aa * aa * aa * aa;
   let sum = 0;
   let count = 0;
   for (let iz = 0; iz < nz; iz++) {
@@ -75,7 +81,8 @@ export function fillDipField(
         continue;
       }
       const x = (ix + 0.5) * d - cx;
-      const h = rankineHeight(Math.sqrt(x * x + z * z), omega, aa, g);
+      const rr = Math.sqrt(x * x + z * z);
+      const h = !valid || !Number.isFinite(rr) ? 0 : rr < aa ? k * (rr * rr - inner) : outer / (rr * rr);
       out[i] = h;
       sum += h;
       count++;
