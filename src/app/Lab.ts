@@ -1,7 +1,7 @@
 // The running lab in the browser: view, input, HUD and the loop around the lab model
 // (src/lab/LabModel.ts), one frame being
 //   input → model inputs (poses, drops, squeezes, the tap) → model.advance(dt) → poses read
-//   back → view sync → render
+//   back → view sync → the kinds of apparatus' parts (src/app/apparatusParts.ts) → render
 // on renderer.setAnimationLoop (so it follows the headset's display rate in XR while the
 // model steps at its own fixed dt through its one clock). Nothing here writes the world.
 // The composition root (src/app/labApp.ts) builds it, hands it the preferences the view and the
