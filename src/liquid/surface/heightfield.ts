@@ -208,7 +208,7 @@ export class Heightfield {
       const h = this.lastCapped ? (d * Math.sqrt(CFL_SQ_TARGET)) / v : dt / subs;
       const c2 = pm.pow((v * h) / d, 2);
       const damp = pm.exp(-h / Math.max(1e-3, this.dampingTime));
-      this.substeps(subs, c2, damp);
+      this.substeps(subs, c2, damp); // composes the heights too
       // Falling asleep is checked every few steps (the energy is a full pass over the grid).
       if (++this.sinceEnergy >= ENERGY_CHECK_STEPS) {
         this.sinceEnergy = 0;
@@ -218,8 +218,7 @@ export class Heightfield {
           if (this.quietTime > 0.5) this.sleeping = true;
         } else this.quietTime = 0;
       }
-    }
-    this.compose();
+    } else this.compose();
   }
 
   /**
@@ -284,13 +283,24 @@ export class Heightfield {
       mp = mc;
       mc = mean;
     }
+    // the last shifts written, and the heights composed (as compose() does) in the same pass
     const w = this.cur;
     const wPrev = this.prev;
+    const { col, row, xs, zs, heights, extra } = this;
+    this.zeroWalls();
+    const eqX = this.eqX;
+    const eqZ = this.eqZ;
+    let sum = 0;
     for (let a = 0; a < count; a++) {
       const i = act[a];
       wPrev[i] = wPrev[i] - mp - mc;
-      w[i] = w[i] - mc;
+      const wi = w[i] - mc;
+      w[i] = wi;
+      const v = wi + eqX * xs[col[a]] + eqZ * zs[row[a]] + extra[i];
+      heights[i] = v;
+      sum += v;
     }
+    this.removeHeightMean(sum);
   }
 
   /** Mean of w over active cells, removed from both time levels. */
@@ -316,11 +326,7 @@ export class Heightfield {
   compose(): void {
     const { act, col, row, xs, zs, w, heights, extra } = this;
     const count = this.activeCount;
-    // walls read 0; only cells the last re-mask closed can hold anything else
-    if (this.wallsStale) {
-      heights.fill(0);
-      this.wallsStale = false;
-    }
+    this.zeroWalls();
     const eqX = this.eqX;
     const eqZ = this.eqZ;
     let sum = 0;
@@ -330,6 +336,20 @@ export class Heightfield {
       heights[i] = v;
       sum += v;
     }
+    this.removeHeightMean(sum);
+  }
+
+  /** walls read 0; only cells the last re-mask closed can hold anything else */
+  private zeroWalls(): void {
+    if (!this.wallsStale) return;
+    this.heights.fill(0);
+    this.wallsStale = false;
+  }
+
+  /** the composed heights' mean (sum / active cells) taken out */
+  private removeHeightMean(sum: number): void {
+    const { act, heights } = this;
+    const count = this.activeCount;
     const mean = sum / (count || 1);
     for (let a = 0; a < count; a++) heights[act[a]] -= mean;
   }

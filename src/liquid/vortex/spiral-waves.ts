@@ -41,6 +41,9 @@ export class SpiralWaves {
   /** each ring's rotation so far, rad, in [0, 2π) */
   readonly phase: Float64Array;
   private seedPhase = 0;
+  /** seed·cos(arms·(θ_j + off)) over the sectors for the ring offset patternOff (scratch) */
+  private readonly pattern: Float64Array;
+  private patternOff = Number.NaN;
 
   constructor(o: SpiralWaveOptions) {
     this.R = o.radius > 0 && Number.isFinite(o.radius) ? o.radius : 0.03;
@@ -48,6 +51,7 @@ export class SpiralWaves {
     this.sectors = Math.max(4, (o.sectors ?? 64) | 0);
     this.heights = new Float64Array(this.rings * this.sectors);
     this.phase = new Float64Array(this.rings);
+    this.pattern = new Float64Array(this.sectors);
   }
 
   get radius(): number {
@@ -83,14 +87,22 @@ export class SpiralWaves {
     const seed = Math.min(MAX_AMPLITUDE, amp) * (1 - decay);
     this.seedPhase = wrap(this.seedPhase + Omega * dt);
     const dTheta = TWO_PI / sectors;
+    this.patternOff = Number.NaN; // the seed changes with every step
     // one pass per ring: decay, then the seed, then the clamp, for each height
     for (let i = 0; i < rings; i++) {
       if (aa > 0) phase[i] = wrap(phase[i] + rankineAngularSpeed(this.ringRadius(i), Omega, aa) * dt);
       const row = i * sectors;
       if (seed > 0) {
         const off = phase[i] - this.seedPhase;
+        // the rings inside the core turn together: a ring at the same phase as the last one
+        // has the same seed pattern, already worked out
+        const pattern = this.pattern;
+        if (!(off === this.patternOff)) {
+          for (let j = 0; j < sectors; j++) pattern[j] = seed * pm.cos(SEED_ARMS * (j * dTheta + off));
+          this.patternOff = off;
+        }
         for (let j = 0; j < sectors; j++) {
-          const h = heights[row + j] * decay + seed * pm.cos(SEED_ARMS * (j * dTheta + off));
+          const h = heights[row + j] * decay + pattern[j];
           heights[row + j] = Math.min(MAX_AMPLITUDE, Math.max(-MAX_AMPLITUDE, h));
         }
       } else {
