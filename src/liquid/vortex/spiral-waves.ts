@@ -165,6 +165,8 @@ export class SpiralWaves {
   private polarR = new Float64Array(0);
   private polarT = new Float64Array(0);
   private readonly polarKey = [Number.NaN, 0, 0, 0, 0];
+  /** counts the polar grid's recomputations */
+  private polarVersion = 0;
 
   private polarGrid(nx: number, nz: number, d: number, cx: number, cz: number): void {
     const k = this.polarKey;
@@ -174,6 +176,7 @@ export class SpiralWaves {
     k[2] = d;
     k[3] = cx;
     k[4] = cz;
+    this.polarVersion++;
     if (this.polarR.length !== nx * nz) {
       this.polarR = new Float64Array(nx * nz);
       this.polarT = new Float64Array(nx * nz);
@@ -188,17 +191,60 @@ export class SpiralWaves {
     }
   }
 
+  /** each cell's two rings and the weight of the outer one in sample() (−1: sample gives 0) */
+  private ringA = new Int32Array(0);
+  private ringB = new Int32Array(0);
+  private ringT = new Float64Array(0);
+  private ringsFor = Number.NaN;
+  private ringsGrid = -1;
+
+  /** sample()'s ring indices and weight for every cell of the polar grid, as sample works them out */
+  private ringWeights(): void {
+    const pr = this.polarR;
+    const pt = this.polarT;
+    if (this.ringsFor === this.R && this.ringsGrid === this.polarVersion) return;
+    this.ringsFor = this.R;
+    this.ringsGrid = this.polarVersion;
+    if (this.ringA.length !== pr.length) {
+      this.ringA = new Int32Array(pr.length);
+      this.ringB = new Int32Array(pr.length);
+      this.ringT = new Float64Array(pr.length);
+    }
+    const last = this.rings - 1;
+    for (let i = 0; i < pr.length; i++) {
+      const r = pr[i];
+      if (!Number.isFinite(r) || !Number.isFinite(pt[i])) {
+        this.ringA[i] = -1;
+        continue;
+      }
+      const fr = (Math.abs(r) * this.rings) / this.R - 0.5;
+      const i0 = fr <= 0 ? 0 : fr >= last ? last : Math.floor(fr);
+      this.ringA[i] = i0;
+      this.ringB[i] = i0 < last ? i0 + 1 : last;
+      this.ringT[i] = fr <= 0 ? 0 : fr >= last ? 0 : fr - i0;
+    }
+  }
+
   /** Adds the waves onto an orthogonal surface grid's active cells (out, m), with the mean over
    * the active cells removed so that they add no volume. Returns the count of active cells. */
   resampleOnto(mask: ArrayLike<number>, nx: number, nz: number, d: number, cx: number, cz: number, out: Float64Array): number {
     this.polarGrid(nx, nz, d, cx, cz);
-    const pr = this.polarR;
+    this.ringWeights();
     const pt = this.polarT;
+    const { ringA, ringB, ringT } = this;
     let sum = 0;
     let count = 0;
     for (let i = 0; i < nx * nz; i++) {
       if (!mask[i]) continue;
-      const v = this.sample(pr[i], pt[i]);
+      // sample(r, θ) with its rings and weight looked up (they depend on r and R alone)
+      const i0 = ringA[i];
+      let v = 0;
+      if (i0 >= 0) {
+        const theta = pt[i];
+        const t = ringT[i];
+        const h0 = this.ringValue(i0, theta);
+        v = t > 0 ? h0 + (this.ringValue(ringB[i], theta) - h0) * t : h0;
+      }
       out[i] += v;
       sum += v;
       count++;
