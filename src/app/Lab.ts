@@ -14,7 +14,6 @@ import { type BenchLayout, benchModel, PARTICLE_CAPACITY, ROD_REST } from '../la
 import { primaryDensities } from '../lab/lab-builder';
 import type { LabModel } from '../lab/LabModel';
 import { BENCH, type Label, LAB_OFFSET, ROD, SINK, TOWEL, WASH_BOTTLE } from '../lab/layout';
-import { setSolidCoating, setSolidSize, solidMesh } from '../view/solidsView';
 import { TOWEL_CAPACITY } from '../liquid/films/towel';
 import { setTowelWetness, towelMesh } from '../view/towelMesh';
 import { MAX_FRAME_DT } from '../liquid/clock';
@@ -81,7 +80,9 @@ export class Lab implements LabPorts {
     this.view.particles.setPrimaryDensities(this.od, COLOUR_CHANNELS);
     this.grabbables = new Grabbables(this.model);
     this.buildScene();
-    // the kinds' parts, before the desktop input: a kind's canvas control sees a pointer first
+    this.buildProps();
+    // the kinds' parts, after the props (a kind's grabbables come after theirs) and before the
+    // desktop input (a kind's canvas control sees a pointer first)
     const v = this.view;
     const world = this.world;
     this.apparatus = new ApparatusParts(
@@ -97,12 +98,16 @@ export class Lab implements LabPorts {
           return id !== null && world.hasContainer(id) ? id : null;
         },
         bufferOf: (glass) => this.bufferOf(glass),
+        addGrabbable: (g, label) => {
+          this.names.set(g.id, label);
+          this.grabbables.add({ ...g, name: this.text(label) });
+        },
         addButton: (key, id, onClick) => this.hud.addButton(key, id, onClick),
         t: i18n.t,
       },
       { model: this.model, t: i18n.t, nameOf: (id) => this.nameOf(id) },
     );
-    this.buildProps();
+    this.syncProps();
     // a bench with a burette is looked at higher up, so its scale is in view; with a
     // funnel to fill it through, higher still and from further back, so the funnel is in view too
     const funnel = this.model.funnels.length > 0 && this.model.burettes.size > 0;
@@ -183,7 +188,7 @@ export class Lab implements LabPorts {
     v.attachPuddle(this.world.wet.puddle, this.model.chemistry.puddle);
   }
 
-  /** The props: the rod, the dropper bottles, the wash bottle, the towel and the solids. */
+  /** The props on every bench: the rod, the dropper bottles, the wash bottle, the towel. */
   private buildProps(): void {
     const v = this.view;
     const t = this.i18n.t;
@@ -207,18 +212,6 @@ export class Lab implements LabPorts {
       v.addProp(TOWEL.id, towelMesh(TOWEL.id), true);
       this.grabbables.add({ id: TOWEL.id, name: this.text(TOWEL.name), kind: 'towel', position: new Vec3(...TOWEL.position), orientation: new Quat(), grabHeight: 0.01 });
     }
-    // the solids: picked up, carried and let go like the other props, falling where let go
-    const solidKey = { ice: 'glass.ice', marble: 'glass.marble', zinc: 'glass.zinc', iron: 'glass.iron', 'stir-bar': 'glass.stirBar' } as const;
-    for (const b of this.world.solids.bodies) {
-      const label: Label = { key: solidKey[b.kind] };
-      this.names.set(b.id, label);
-      v.addProp(b.id, solidMesh(b.id, b.kind, b.size0), true);
-      const p = new Vec3();
-      const q = new Quat();
-      this.model.poseOf(b.id, p, q);
-      this.grabbables.add({ id: b.id, name: this.text(label), kind: 'solid', position: p, orientation: q, grabHeight: 0 });
-    }
-    this.syncProps();
   }
 
   /** A dropper bottle's label: the reagent's name and its concentration. */
@@ -320,12 +313,6 @@ export class Lab implements LabPorts {
       if (!o) continue;
       o.position.set(g.position.x, g.position.y, g.position.z);
       o.quaternion.set(g.orientation.x, g.orientation.y, g.orientation.z, g.orientation.w);
-    }
-    for (const b of this.world.solids.bodies) {
-      const o = this.view.props.get(b.id);
-      if (!o) continue;
-      setSolidSize(o, b.size);
-      if (b.deposit > 0) setSolidCoating(o, b.deposit, b.area);
     }
     const towel = this.world.wet.towel(TOWEL.id);
     const prop = this.view.props.get(TOWEL.id);

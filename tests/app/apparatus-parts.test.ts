@@ -49,6 +49,7 @@ function scene() {
   const stopcocks: string[] = [];
   const s: ApparatusScene = {
     addStatic: (o) => void root.add(o),
+    addProp: (_id, o) => void root.add(o),
     addStopcock: (b) => {
       stopcocks.push(b.id);
       const group = new Group();
@@ -68,6 +69,9 @@ function inputs(model: LabModel): ApparatusInputContext {
     camera: null as unknown as ApparatusInputContext['camera'],
     glassAt: () => null,
     bufferOf: () => null,
+    addGrabbable: () => {
+      throw new Error('no kind on this bench has a grabbable of its own');
+    },
     addButton: () => {
       throw new Error('no kind on this bench has a HUD button');
     },

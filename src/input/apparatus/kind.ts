@@ -5,7 +5,9 @@
 // registered kind's part (registry.ts) after the view's, handing it what that kind drew.
 
 import type { Camera } from 'three';
+import type { Label } from '../../lab/layout';
 import type { LabModel } from '../../lab/LabModel';
+import type { Grabbable } from '../Grabbables';
 import type { KeyboardActions } from '../KeyboardInput';
 import type { XRToolActions } from '../XRTools';
 
@@ -21,6 +23,8 @@ export interface ApparatusInputContext {
   glassAt(clientX: number, clientY: number): string | null;
   /** the pH of the standard buffer a glass holds alone, or null (a meter is calibrated in it) */
   bufferOf(glass: string | null): number | null;
+  /** makes one of the kind's objects a grabbable (the mouse, the hands, the keyboard take it), named by `label` in the current language */
+  addGrabbable(g: Omit<Grabbable, 'name' | 'restPosition' | 'restOrientation' | 'held' | 'hovering'>, label: Label): void;
   /** adds a HUD button (the HUD is there from the first frame on, so add them in frame()) */
   addButton(key: string, id: string, onClick: () => void): HTMLButtonElement;
   readonly t: Translate;

@@ -8,6 +8,7 @@ import { hotplateInput } from './hotplate';
 import { instrumentsInput } from './instruments';
 import type { ApparatusInput } from './kind';
 import { pipetteInput } from './pipette';
+import { solidsInput } from './solids';
 import { volFlaskInput } from './vol-flask';
 
-export const DEFAULT_INPUTS: readonly ApparatusInput[] = [instrumentsInput, buretteInput, pipetteInput, volFlaskInput, hotplateInput];
+export const DEFAULT_INPUTS: readonly ApparatusInput[] = [instrumentsInput, buretteInput, pipetteInput, volFlaskInput, solidsInput, hotplateInput];

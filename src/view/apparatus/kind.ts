@@ -11,6 +11,8 @@ import type { StopcockMesh, StopcockView } from '../instruments';
 export interface ApparatusScene {
   /** adds an object drawn in the lab's frame */
   addStatic(obj: Object3D): void;
+  /** adds a prop a hand can take: drawn where its grabbable is; `pickable`: the mouse can pick it (meshes carry userData.pickId) */
+  addProp(id: string, obj: Object3D, pickable: boolean): void;
   /** draws a burette's stopcock on its scale; null where the glass has no scale to carry it */
   addStopcock(view: StopcockView): StopcockMesh | null;
   /** the group each glass is drawn in, by container id */

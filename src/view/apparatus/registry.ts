@@ -8,6 +8,7 @@ import { gasView } from './gas';
 import { hotplateView } from './hotplate';
 import { instrumentsView } from './instruments';
 import type { ApparatusView } from './kind';
+import { solidsView } from './solids';
 import { volFlaskView } from './vol-flask';
 
-export const DEFAULT_VIEWS: readonly ApparatusView[] = [volFlaskView, buretteView, gasView, instrumentsView, hotplateView];
+export const DEFAULT_VIEWS: readonly ApparatusView[] = [volFlaskView, buretteView, gasView, instrumentsView, solidsView, hotplateView];
