@@ -1,10 +1,11 @@
 // Index tables for a masked row-major grid (i = ix + nx·iz), shared by the colour lattices
-// (MODEL.md §3) and the wave grid (§2): the list of active cells with their mirrored E/W/N/S neighbours (an inactive
-// or out-of-range neighbour is the cell itself, so no flux crosses a wall), the faces between
-// two active cells, and the nearest active cell of every cell (multi-source breadth-first
-// search, 4-connected), and the active list cut into runs of cells away from the walls (whose
-// neighbours are i ± 1, i ± nx) and cells at a wall, which the sub-steps of the lattices and the
-// waves walk. Pure index arithmetic, no units. Writes into caller-provided arrays.
+// (MODEL.md §3) and the wave grid (§2): the list of active cells with their mirrored E/W/N/S
+// neighbours (an inactive or out-of-range neighbour is the cell itself, so no flux crosses a
+// wall), the faces between two active cells, and the nearest active cell of every cell (multi-
+// source breadth-first search, 4-connected), and the active list cut into runs of cells away from
+// the walls (whose neighbours are i ± 1, i ± nx) and cells at a wall, which the sub-steps of the
+// lattices and the waves walk. Pure index arithmetic, no units. Writes into caller-provided
+// arrays.
 
 export interface TableCounts {
   active: number;
