@@ -5,8 +5,9 @@
 // hand per watch, the hand at the angle its lab time gives, counted here step by step), synced
 // from the one loop and described (its label and the summary's end). The default kinds' parts
 // are built the same way: the burette's stopcock is drawn once, and turned through the XR tools
-// and the keyboard hooks the input registry merges, and said in its label; a kind's line for a
-// kind the bench lacks is skipped.
+// and the keyboard hooks the input registry merges, and said in its label; an ice cube is drawn
+// at the size the model has left of it and made a grabbable; a kind's line for a kind the bench
+// lacks is skipped.
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { Group, type Mesh, type Object3D } from 'three';
@@ -145,6 +146,26 @@ describe('the kinds of apparatus through the view, input and description registr
     expect(xr.invert('beaker')).toBe(false);
     expect(parts.summary(model.report())).toEqual(['The tap is off.']);
     expect(DEFAULT_REGISTRIES.views).toBe(DEFAULT_VIEWS);
+  });
+
+  it('draws each solid as a prop that shrinks as it melts, and makes it a grabbable under its label', () => {
+    const sp = spec();
+    const model = new LabModel({ ...sp, containers: [sp.containers[0]], solids: [{ id: 'ice', kind: 'ice', size: 0.012, position: new Vec3(0, 0.03, 0) }] });
+    const { root, s } = scene();
+    const grabbed: { id: string; kind: string; key: string }[] = [];
+    const ctx = { ...inputs(model), addGrabbable: (g: { id: string; kind: string }, label: { key: string }) => void grabbed.push({ id: g.id, kind: g.kind, key: label.key }) };
+    const parts = new ApparatusParts(model, s, ctx, { model, t, nameOf: (id) => id });
+    expect(grabbed).toEqual([{ id: 'ice', kind: 'solid', key: 'glass.ice' }]);
+    const prop = root.children.find((o) => o.userData.size0 !== undefined)!;
+    expect(prop.scale.x).toBe(1);
+    for (let i = 0; i < 600; i++) model.step();
+    parts.sync({ labDt: 5, time: model.time });
+    const body = model.world.solids.bodies[0];
+    // 5 s in water at 25 °C melts some of it: the prop is drawn at the size the model has left
+    expect(body.size).toBeLessThan(0.012);
+    expect(prop.scale.x).toBeCloseTo(body.size / 0.012, 12);
+    expect(prop.scale.x).toBeLessThan(1);
+    expect(parts.state('ice', model.report())[0]).toMatch(/^(floating in|in) beaker/);
   });
 
   it('the Lab holds no kind-specific view, control or description code; it composes through ApparatusParts', () => {
