@@ -3,10 +3,10 @@
 // no WebGL is needed to fill the buffers). Two pours and a tap, 12 tracer channels. Reports
 // the median and p95 over 600 frames; the budget is 1 ms.
 //   node --import tsx bench/stream.ts [--json]
-import { StreamMesh } from '../src/view/StreamMesh';
+import { StreamMesh } from '../src/view/stream-mesh';
 import { Landing } from '../src/view/landing';
-import { Splashes } from '../src/view/Splashes';
-import type { ParticlesView } from '../src/view/modelTypes';
+import { Splashes } from '../src/view/splashes';
+import type { ParticlesView } from '../src/view/model-types';
 
 const N = 5000;
 const K = 12;

@@ -3,7 +3,7 @@
 import { writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { lessonJsonSchema } from '../src/lesson/jsonSchema';
+import { lessonJsonSchema } from '../src/lesson/json-schema';
 
 const out = join(dirname(fileURLToPath(import.meta.url)), '..', 'docs', 'lesson.schema.json');
 writeFileSync(out, `${JSON.stringify(lessonJsonSchema(), null, 2)}\n`);

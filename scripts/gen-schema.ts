@@ -5,7 +5,7 @@
 import { writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { experimentJsonSchema } from '../src/experiment/jsonSchema';
+import { experimentJsonSchema } from '../src/experiment/json-schema';
 
 const out = join(dirname(fileURLToPath(import.meta.url)), '..', 'docs', 'experiment.schema.json');
 writeFileSync(out, `${JSON.stringify(experimentJsonSchema(), null, 2)}\n`);

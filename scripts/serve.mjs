@@ -49,7 +49,7 @@ const root = resolve(fileURLToPath(new URL('..', import.meta.url)), 'dist');
  * The headers of every response. COOP `same-origin`: no cross-origin window keeps a handle on
  * the lab's (this server also forbids framing, `frame-ancestors 'none'`). An LMS that launches
  * the SCORM package in a popup from another origin must not send it there: SCORM 1.2 finds its
- * API through `window.opener` (src/lms/Scorm12Adapter.ts), which COOP severs; in an iframe
+ * API through `window.opener` (src/lms/scorm12-adapter.ts), which COOP severs; in an iframe
  * COOP does nothing (docs/hardening.md). Permissions-Policy: WebXR for this origin only.
  */
 export const HEADERS = {

@@ -1,34 +1,34 @@
 // Accessibility on the running lab, wired in one place: the bench's parallel DOM
-// (src/ui/BenchList.ts) with the keyboard input behind it (src/input/KeyboardInput.ts), the
+// (src/ui/bench-list.ts) with the keyboard input behind it (src/input/keyboard-input.ts), the
 // focus ring on the 3-D object, the polite live region fed by the ReportWatcher (what the
 // report says changed) and by each drop, the scene summary on demand (the Describe button),
 // the preferences dialog and its effects (shortcuts, HUD readouts, high contrast, reduced
-// motion — in the page and in the 3-D view, src/app/viewPrefs.ts — the language), the same
-// preferences in VR (src/app/vrPreferences.ts), and the sound. Everything reads the model's report and writes only
+// motion — in the page and in the 3-D view, src/app/view-prefs.ts — the language), the same
+// preferences in VR (src/app/vr-preferences.ts), and the sound. Everything reads the model's report and writes only
 // through its inputs (via Grabbables and the lab's actions). It sees the running lab only through
-// LabPorts (src/app/labPorts.ts) and the preferences store it is handed by the composition root.
+// LabPorts (src/app/lab-ports.ts) and the preferences store it is handed by the composition root.
 
-import type { Grabbable } from '../input/Grabbables';
-import { KeyboardInput } from '../input/KeyboardInput';
+import type { Grabbable } from '../input/grabbables';
+import { KeyboardInput } from '../input/keyboard-input';
 import type { ApparatusKeys } from '../input/apparatus/kind';
-import { colourWords } from '../ui/colourNames';
+import { colourWords } from '../ui/colour-names';
 import { LANGUAGES } from '../i18n/index';
 import { SINK } from '../lab/layout';
 import type { LabReport } from '../lab/report';
 import type { PreferencesStore } from './preferences';
-import { type BenchList, mountBenchList } from '../ui/BenchList';
+import { type BenchList, mountBenchList } from '../ui/bench-list';
 import { containerContents, containerState, ReportWatcher } from '../ui/describe';
-import { type FocusRing, mountFocusRing } from '../ui/FocusRing';
-import { type LiveRegion, mountLiveRegion } from '../ui/LiveRegion';
-import { mountPreferencesDialog, type PreferencesDialog } from '../ui/PreferencesDialog';
-import type { AccessPart, LabPorts } from './labPorts';
-import { clientPoint } from './objectPoints';
+import { type FocusRing, mountFocusRing } from '../ui/focus-ring';
+import { type LiveRegion, mountLiveRegion } from '../ui/live-region';
+import { mountPreferencesDialog, type PreferencesDialog } from '../ui/preferences-dialog';
+import type { AccessPart, LabPorts } from './lab-ports';
+import { clientPoint } from './object-points';
 import { BENCH_HEIGHT, QUALITY_LEVELS } from './preferences';
-import { LabSound } from './sound/LabSound';
-import { ViewPrefs } from './viewPrefs';
-import { VrPreferences } from './vrPreferences';
+import { LabSound } from './sound/lab-sound';
+import { ViewPrefs } from './view-prefs';
+import { VrPreferences } from './vr-preferences';
 
-/** where the app keeps the language it starts in (src/app/labApp.ts, after ?lang and the LMS's) */
+/** where the app keeps the language it starts in (src/app/lab-app.ts, after ?lang and the LMS's) */
 const START_LANGUAGE_KEY = 'meniscus.lang';
 
 /** The preferences' language is the one the next start picks (null, "Automatic": the URL, the LMS or the browser's). */

@@ -1,11 +1,11 @@
 // The HUD: the name, volume and pH of the hovered or held container, a help overlay and a
 // frame-time overlay. Built with createElement/textContent only (no innerHTML), styled by CSS.
 // Every string is a locale key (src/i18n); relabel() redraws them after a language switch.
-// Help lists the mouse and touch controls and every keyboard key (src/ui/keyList.ts); the
+// Help lists the mouse and touch controls and every keyboard key (src/ui/key-list.ts); the
 // readouts can be turned off in the preferences (`readouts`), and Help is a labelled region.
 
 import type { I18n } from '../i18n/index';
-import { keyList } from '../ui/keyList';
+import { keyList } from '../ui/key-list';
 
 export interface HudActions {
   reset(): void;

@@ -1,6 +1,6 @@
 // The shipped lessons, bundled at build time (Vite's import.meta.glob over lessons/*.json: no
 // fetch of arbitrary URLs). `?lesson=<id>` is looked up here, so only these ids can load.
-// Their benches are laid out by src/lesson/lessonBench.ts.
+// Their benches are laid out by src/lesson/lesson-bench.ts.
 
 import { type Lesson, parseLessonValue } from '../lesson/index';
 

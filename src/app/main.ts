@@ -2,24 +2,24 @@
 // (?xr=emulate, before the VR button is made), boot the LMS layer when an LMS launched the page
 // (cmi5 parameters or ?lms=scorm12: a dynamic import, so the plain lab never loads it), pick the
 // learner's seed (the LMS's learner, ?seed=, or this browser's id), build the lab with the
-// learner's progress (src/app/labApp.ts, the composition root), and start the loop. The test
-// tools are imported only when asked: the read-only hooks (src/app/testHook.ts) under ?ea, ?fuzz
+// learner's progress (src/app/lab-app.ts, the composition root), and start the loop. The test
+// tools are imported only when asked: the read-only hooks (src/app/test-hook.ts) under ?ea, ?fuzz
 // or an automated browser (navigator.webdriver: the browser tests and bench scripts), the
 // fuzzers and invariant checks (src/app/fuzz) under ?fuzz or ?ea; so none of them is in the
 // first-load bundle. No inline scripts, no eval: runs under a strict CSP.
 
 import './style.css';
-import { vrButton } from '../input/vrButton';
+import { vrButton } from '../input/vr-button';
 import { browserStore } from '../storage/kv';
-import { watchContextLoss } from './faults/contextLoss';
+import { watchContextLoss } from './faults/context-loss';
 import { Notices } from './faults/notice';
-import { createLabApp, keepProgress, pageI18n } from './labApp';
+import { createLabApp, keepProgress, pageI18n } from './lab-app';
 import { browserLearnerId } from './learner';
-import { parseLearnerParams } from './learnerParams';
-import type { LmsLink } from './lmsLink';
+import { parseLearnerParams } from './learner-params';
+import type { LmsLink } from './lms-link';
 import { parseParams } from './params';
 import { installPersistence } from './persist/index';
-import { clientPoint, worldPoint } from './objectPoints';
+import { clientPoint, worldPoint } from './object-points';
 
 async function boot(): Promise<void> {
   const params = parseParams(location.search);
@@ -28,8 +28,8 @@ async function boot(): Promise<void> {
   for (const w of params.warnings) if (params.fuzz || !w.startsWith('?seed:')) console.warn(`ignored URL parameter ${w}`);
   for (const w of learner.warnings) console.warn(`ignored URL parameter ${w}`);
   // started now, so the download overlaps the build; awaited before the first frame
-  const testHook = params.ea || params.fuzz || navigator.webdriver === true ? import('./testHook') : null;
-  if (params.ea) (await import('./fuzz/listenerCount')).installListenerCount();
+  const testHook = params.ea || params.fuzz || navigator.webdriver === true ? import('./test-hook') : null;
+  if (params.ea) (await import('./fuzz/listener-count')).installListenerCount();
   let xrDevice: unknown = null;
   if (params.xrEmulate) {
     const { XRDevice, metaQuest3 } = await import('iwer');

@@ -5,15 +5,15 @@
 // A lesson may lock a field (lock(): not saved, the learner's own choice comes back after it).
 // The app hands this store to the view (quality) and the input (seated mode, bench height) as
 // their own narrow interfaces, so those layers never import it; the preferences dialog
-// (src/ui/PreferencesDialog.ts) shows every field.
+// (src/ui/preferences-dialog.ts) shows every field.
 
 import { z } from 'zod';
-import { BENCH_HEIGHT } from '../input/benchHeight';
+import { BENCH_HEIGHT } from '../input/bench-height';
 
 export const QUALITY_LEVELS = ['auto', 'low', 'medium', 'high'] as const;
 export type Quality = (typeof QUALITY_LEVELS)[number];
 
-/** the bench top's height above the floor, m: the range the VR rig can fit (src/input/benchHeight.ts) */
+/** the bench top's height above the floor, m: the range the VR rig can fit (src/input/bench-height.ts) */
 export { BENCH_HEIGHT };
 
 export const PreferencesSchema = z.object({

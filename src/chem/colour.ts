@@ -9,9 +9,9 @@
 import { transmittance } from './absorbance';
 import { N_LAMBDA } from './cmf';
 import { linearToHex, transmittanceToXYZ, xyzToLinearSrgb } from './colorimetry';
-import type { Solution } from './Solution';
+import type { Solution } from './solution';
 import { speciate } from './speciate';
-import type { Speciation } from './Speciation';
+import type { Speciation } from './speciation';
 import { blendTurbidity, scatterPathFraction, turbidity } from './turbidity';
 
 export interface ColourResult {

@@ -1,11 +1,11 @@
 /**
  * Convenience entry point: `speciate(solution, opts)` solves with a shared Speciator.
  * Pass `opts.out` to reuse a result object and `opts.warm` (often the same object)
- * to warm-start from the container's previous solve. Units: see Speciation.ts.
+ * to warm-start from the container's previous solve. Units: see speciation.ts.
  */
-import { Speciation } from './Speciation';
-import { type SpeciateOptions, Speciator } from './Speciator';
-import type { Solution } from './Solution';
+import { Speciation } from './speciation';
+import { type SpeciateOptions, Speciator } from './speciator';
+import type { Solution } from './solution';
 
 const shared = new Speciator();
 

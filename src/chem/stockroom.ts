@@ -4,7 +4,7 @@
  */
 import { z } from 'zod';
 import { STOCKROOM, type StockData } from './data/stockroom';
-import { Solution } from './Solution';
+import { Solution } from './solution';
 
 export type { StockData } from './data/stockroom';
 export const STOCK_IDS: readonly string[] = STOCKROOM.map((s) => s.id);

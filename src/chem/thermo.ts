@@ -13,7 +13,7 @@
  */
 import { AQUEOUS_ENTHALPY, type EnthalpyData, GAS_ENTHALPY, SOLID_ENTHALPY, WATER_DHF_KJ } from './data/enthalpy';
 import { SYSTEM } from './database';
-import type { Speciation } from './Speciation';
+import type { Speciation } from './speciation';
 import type { OutsideTerm } from './kinetics/rate-process';
 
 /** the gas constant, J mol⁻¹ K⁻¹ (CODATA 2018) */

@@ -1,6 +1,6 @@
 // `meniscus lesson FILE [--json] [--seed S] [--until S]`: plays a lesson headless through its
 // own script on the learner's bench — the same LabModel, ScriptDriver and LessonSession the
-// browser's ?lesson=…&replay=N uses (src/lesson/lessonBench.ts) — then gives the script's
+// browser's ?lesson=…&replay=N uses (src/lesson/lesson-bench.ts) — then gives the script's
 // answers, and prints the lesson's result and the lab's report. A teacher checks that a new
 // lesson can be completed; the browser test compares this report with the browser's, bit for
 // bit. Exit codes: 0 played (passed or not), 2 an invalid file or argument, 1 anything else.

@@ -7,7 +7,7 @@ export { cleanLine, ExperimentError, type ExperimentIssue, formatPath, quote, zo
 export { LIMITS } from './limits';
 export { DEFAULT_KNOWN_SOLUTIONS, parseExperiment, parseExperimentValue, type ParseOptions } from './load';
 export type { ActionBody, ActionSpec, ContainerSpec, ContentsPart, ContentsSpec, DropperSpec, Experiment, FrameSpec, ObjectKind, Pose, RodSpec } from './model';
-export { experimentJsonSchema } from './jsonSchema';
+export { experimentJsonSchema } from './json-schema';
 export { ACTION_KINDS, type ActionKind, ExperimentFile } from './schema';
 export * as timing from './timing';
 export { CircleSegment, EaseSegment, KeyframeSegment, PoseTrack, Segment, ShakeSegment, smoothstep } from './tracks';

@@ -27,7 +27,7 @@
 
 import { MODEL_VERSION } from '../liquid/version';
 import type { KindOp, LabOp, PoseOp, ReleaseOp, RestoreOp } from './apparatus/ops';
-import type { LabModel, LabRecorder } from './LabModel';
+import type { LabModel, LabRecorder } from './lab-model';
 import type { LabSnapshot } from './lab-snapshot';
 
 export type Op = (number | null)[];

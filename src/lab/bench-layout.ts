@@ -9,7 +9,7 @@ import { PRESETS } from '../liquid/geometry/shape';
 import { Quat } from '../liquid/math/quat';
 import { Vec3 } from '../liquid/math/vec3';
 import type { BenchContainer } from './lab-builder';
-import { LabModel } from './LabModel';
+import { LabModel } from './lab-model';
 import { CONTAINERS, DROPPERS, dropperRow, FREE_SOLIDS, HOTPLATE, type Label, PRESET_LABEL, ROD, SINK, TOWEL, WASH_BOTTLE } from './layout';
 import type { BenchPlate, BenchSolid } from './solids-lab';
 import { TAP_FLOW } from './dispensers';

@@ -9,7 +9,7 @@
 import { compileExperiment, type CompiledExperiment, type Experiment } from '../experiment/index';
 import { Vec3 } from '../liquid/math/vec3';
 import type { LiquidWorld } from '../liquid/world';
-import { LabModel } from './LabModel';
+import { LabModel } from './lab-model';
 import type { LabChemistry } from './lab-chemistry';
 import type { LabReport } from './report';
 import { ScriptDriver } from './script-driver';

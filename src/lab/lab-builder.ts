@@ -4,7 +4,7 @@
 // the faucet (and wash bottle) — carried as tracers 3 + j; LabChemistry makes each container's
 // colours follow its chemistry; the slow processes whose reactants the primaries hold get one
 // extent channel each after the primaries (rate-channels.ts), and the liquid's heat is
-// the last channel (heat.ts). LabModel (LabModel.ts) wraps what this builds. Units: SI, mol, J.
+// the last channel (heat.ts). LabModel (lab-model.ts) wraps what this builds. Units: SI, mol, J.
 
 import * as pm from '../liquid/math/portable';
 import { speciationColourInto, Speciator } from '../chem/index';

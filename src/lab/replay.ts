@@ -12,7 +12,7 @@ import { MODEL_VERSION } from '../liquid/version';
 import type { ActionLogData } from './action-log';
 import { checkWorld, type Violation } from './assertions';
 import { benchModel, freeBench } from './bench-layout';
-import type { LabModel } from './LabModel';
+import type { LabModel } from './lab-model';
 import type { KindOp, LabOp } from './apparatus/ops';
 
 const Op = z.array(z.number().nullable()).min(1).max(64);

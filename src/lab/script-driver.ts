@@ -9,7 +9,7 @@
 import type { CompiledExperiment } from '../experiment/index';
 import { Quat } from '../liquid/math/quat';
 import { Vec3 } from '../liquid/math/vec3';
-import type { LabDriver, LabModel } from './LabModel';
+import type { LabDriver, LabModel } from './lab-model';
 
 const _p = new Vec3();
 const _q = new Quat();

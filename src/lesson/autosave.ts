@@ -5,9 +5,9 @@
 // the lesson starts fresh; it never throws. A full quota is reported and the lab keeps running.
 
 import { LessonStateError } from './errors';
-import { LessonPlayer, type PlayerOptions } from './LessonPlayer';
+import { LessonPlayer, type PlayerOptions } from './lesson-player';
 import type { Lesson } from './load';
-import { Notebook, type NotebookEntry } from './Notebook';
+import { Notebook, type NotebookEntry } from './notebook';
 import type { KeyValueStore } from '../storage/kv';
 
 export { IndexedDbKV, type KeyValueStore, MemoryKV } from '../storage/kv';

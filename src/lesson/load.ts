@@ -11,7 +11,7 @@ import { COMPONENT_IDS, SOLID_IDS, SPECIES_IDS, STOCK_IDS } from '../chem/index'
 import { ExperimentError, type Experiment, type ExperimentIssue, formatPath, parseExperimentValue, quote, zodIssues } from '../experiment/index';
 import { PRESETS, type PresetName } from '../liquid/geometry/shape';
 import { LessonError } from './errors';
-import { checkStructure, parseJsonText } from './experimentParts';
+import { checkStructure, parseJsonText } from './experiment-parts';
 import { type CheckData, LessonFile, type LessonFileData, type QuestionData, type StepData, type UnknownData } from './schema';
 
 export interface Lesson {

@@ -7,7 +7,7 @@
 import { z } from 'zod';
 import { LIMITS } from '../experiment/index';
 import { GAS_IDS } from '../chem/kinetics/index';
-import { Action, ChemId, Container, Dropper, Id, Instrument, Rod } from './experimentParts';
+import { Action, ChemId, Container, Dropper, Id, Instrument, Rod } from './experiment-parts';
 
 const typeError = (msg: string) => (iss: { input?: unknown }) => (iss.input === undefined ? `required: ${msg}` : msg);
 const num = (min: number, max: number, what = 'number') => {

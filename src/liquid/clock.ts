@@ -1,6 +1,6 @@
 // The one clock: a frame's wall time turned into whole fixed steps through an
 // accumulator, with the one frame clamp, so a hidden tab or a stall never takes a giant step
-// and the physics never depends on the frame rate. The lab model (src/lab/LabModel.ts) runs
+// and the physics never depends on the frame rate. The lab model (src/lab/lab-model.ts) runs
 // every step of the app, the CLI and the replays through it. Units: s.
 
 /** The most one frame may advance the model, s (before a replay's speed-up). */

@@ -3,7 +3,7 @@
 // pattern for this learner — the choice id, or the numeric range "min[:]max" that the player
 // accepts around the learner's own unknown (its tolerance included).
 
-import type { LessonPlayer } from '../lesson/LessonPlayer';
+import type { LessonPlayer } from '../lesson/lesson-player';
 import type { QuestionData } from '../lesson/schema';
 import type { InteractionDetail } from './statements';
 

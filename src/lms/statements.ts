@@ -5,7 +5,7 @@
 // type, choices and correct-responses pattern (xAPI §2.4.4.1). Pure: the caller queues them.
 
 import type { Actor } from './launch';
-import type { XapiStatement } from './Outbox';
+import type { XapiStatement } from './outbox';
 
 export const VERBS = {
   initialized: { id: 'http://adlnet.gov/expapi/verbs/initialized', display: { 'en-US': 'initialized' } },

@@ -8,8 +8,8 @@
 
 import { SOLIDS } from '../chem/index';
 import type { LabContainerReport, LabReport } from '../lab/report';
-import { colourWords } from './colourNames';
-import { fmtVolume } from './volumeText';
+import { colourWords } from './colour-names';
+import { fmtVolume } from './volume-text';
 
 // a solid body's state is the solids kind's description (src/ui/apparatus/solids.ts)
 export { solidState } from './apparatus/solids';

@@ -1,7 +1,7 @@
 // The burette's stopcock and tip drawn: below the cavity, a glass stem to the PTFE
 // plug's barrel, a handle that turns with the opening (0 across the flow: closed; a quarter
 // turn: fully open), and the tip tapering to its end BURETTE_TIP_BELOW under the cavity, where
-// the model releases the drops. The handle is the desktop's control (src/input/StopcockControl.ts
+// the model releases the drops. The handle is the desktop's control (src/input/stopcock-control.ts
 // picks it). Container frame, m. No model writes here.
 
 import { CylinderGeometry, Group, Mesh, MeshLambertMaterial, MeshStandardMaterial } from 'three';

@@ -3,9 +3,9 @@
 // model's, drawn by WetPatches), or into the sink (a splash). The model decides what really happens; this only predicts it from
 // positions and velocities, for the eye. Model coordinates, m; at most MAX_EVENTS per frame.
 
-import type { ContainerView, ParticlesView } from './modelTypes';
-import type { Splashes } from './Splashes';
-import { GRAVITY } from './streamFlow';
+import type { ContainerView, ParticlesView } from './model-types';
+import type { Splashes } from './splashes';
+import { GRAVITY } from './stream-flow';
 
 const MAX_EVENTS = 24;
 

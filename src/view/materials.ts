@@ -1,4 +1,4 @@
-// Cheap materials for CPU renderers and headsets alike (the glass's own is glassMaterial.ts): liquid is clipped in the
+// Cheap materials for CPU renderers and headsets alike (the glass's own is glass-material.ts): liquid is clipped in the
 // fragment shader by the free-surface plane in cavity-local coordinates (plus the meniscus at
 // the wall), so it stays level however the glass tilts, and absorbs along the eye's path
 // through it (Beer–Lambert), scattering when turbid. At the high quality level on a screen the

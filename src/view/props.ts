@@ -17,8 +17,8 @@ import {
   SphereGeometry,
 } from 'three';
 import { TAP_ID } from '../lab/dispensers';
-import { glassMaterial } from './glassMaterial';
-import { mergeChildrenByMaterial, painted } from './mergeStatic';
+import { glassMaterial } from './glass-material';
+import { mergeChildrenByMaterial, painted } from './merge-static';
 
 export interface BenchDims {
   minX: number;

@@ -1,5 +1,5 @@
 // The kinds of apparatus above the model come through one registry per layer: a view part, an
-// input part and a description part per kind, composed by src/app/apparatusParts.ts (which the
+// input part and a description part per kind, composed by src/app/apparatus-parts.ts (which the
 // Lab uses as it is). The stopwatch fixture (tests/fixtures/apparatus/stopwatch/) is added with
 // a model registry line, a view line and a description line only, and is drawn (a dial and a
 // hand per watch, the hand at the angle its lab time gives, counted here step by step), synced
@@ -12,12 +12,12 @@ import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { Group, type Mesh, type Object3D } from 'three';
 import { describe, expect, it } from 'vitest';
-import { ApparatusParts, DEFAULT_REGISTRIES } from '../../src/app/apparatusParts';
+import { ApparatusParts, DEFAULT_REGISTRIES } from '../../src/app/apparatus-parts';
 import { createI18n } from '../../src/i18n/index';
 import { DEFAULT_INPUTS } from '../../src/input/apparatus/registry';
 import type { ApparatusInputContext } from '../../src/input/apparatus/kind';
 import { DEFAULT_KINDS } from '../../src/lab/apparatus/registry';
-import { LabModel, type LabModelSpec } from '../../src/lab/LabModel';
+import { LabModel, type LabModelSpec } from '../../src/lab/lab-model';
 import { PRESETS } from '../../src/liquid/geometry/shape';
 import { Quat } from '../../src/liquid/math/quat';
 import { Vec3 } from '../../src/liquid/math/vec3';
@@ -169,7 +169,7 @@ describe('the kinds of apparatus through the view, input and description registr
   });
 
   it('the Lab holds no kind-specific view, control or description code; it composes through ApparatusParts', () => {
-    const lab = readFileSync(join(import.meta.dirname, '..', '..', 'src', 'app', 'Lab.ts'), 'utf8');
+    const lab = readFileSync(join(import.meta.dirname, '..', '..', 'src', 'app', 'lab.ts'), 'utf8');
     const access = readFileSync(join(import.meta.dirname, '..', '..', 'src', 'app', 'access.ts'), 'utf8');
     expect(lab).toContain('new ApparatusParts(');
     for (const name of ['InversionView', 'BubblesView', 'InstrumentsView', 'HeaterView', 'hotplateMesh', 'StopcockControl', 'InstrumentControl', 'HOTPLATE_STEPS', 'setStopcock', 'setSuction'])

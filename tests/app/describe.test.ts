@@ -9,7 +9,7 @@ import { createI18n } from '../../src/i18n/index';
 import type { LabReport } from '../../src/lab/report';
 import type { SolidReport } from '../../src/lab/solids-lab';
 import { containerState, ReportWatcher, solidState } from '../../src/ui/describe';
-import { mountLiveRegion } from '../../src/ui/LiveRegion';
+import { mountLiveRegion } from '../../src/ui/live-region';
 
 type C = { volume_mL: number; color: string; pH: number | null; solids_mg?: Record<string, number>; tilt_deg?: number; reading_mL?: number | null };
 function rep(time_s: number, containers: Record<string, C>, spilled_mL = 0): LabReport {

@@ -1,5 +1,5 @@
 // The instruments by keyboard (the pH meter, strips and thermometer;
-// src/input/InstrumentKeys.ts) on the real lab model: P puts the probe into the focused glass,
+// src/input/instrument-keys.ts) on the real lab model: P puts the probe into the focused glass,
 // K calibrates it against that standard buffer (after the ~2 s response has settled), a second
 // buffer gives the second point, M says the display the model's report shows, U dips a strip and
 // says the chart pH the report gives, G puts the thermometer in; pressing P on the glass the
@@ -7,7 +7,7 @@
 
 import { describe, expect, it } from 'vitest';
 import { parseExperimentValue } from '../../src/experiment/index';
-import { InstrumentKeys } from '../../src/input/InstrumentKeys';
+import { InstrumentKeys } from '../../src/input/instrument-keys';
 import { experimentModel } from '../../src/lab/experiment-run';
 
 function bench() {

@@ -1,7 +1,7 @@
 // Shared by the keyboard tests on the real lab model: a key event, and frames of the app's loop.
-import type { Grabbables } from '../../src/input/Grabbables';
-import type { KeyboardInput } from '../../src/input/KeyboardInput';
-import type { LabModel } from '../../src/lab/LabModel';
+import type { Grabbables } from '../../src/input/grabbables';
+import type { KeyboardInput } from '../../src/input/keyboard-input';
+import type { LabModel } from '../../src/lab/lab-model';
 
 export const key = (k: string, shiftKey = false) => ({ key: k, shiftKey, ctrlKey: false, altKey: false, metaKey: false, repeat: false });
 

@@ -4,9 +4,9 @@
 // makes a vortex; D from a held dropper adds drops; Enter sets things down where they belong.
 
 import { describe, expect, it } from 'vitest';
-import { Grabbables } from '../../src/input/Grabbables';
-import type { Opening } from '../../src/input/DesktopInput';
-import { KeyboardInput } from '../../src/input/KeyboardInput';
+import { Grabbables } from '../../src/input/grabbables';
+import type { Opening } from '../../src/input/desktop-input';
+import { KeyboardInput } from '../../src/input/keyboard-input';
 import { benchModel, freeBench, ROD_REST } from '../../src/lab/bench-layout';
 import { DROPPERS, ROD } from '../../src/lab/layout';
 import { Quat } from '../../src/liquid/math/quat';

@@ -5,9 +5,9 @@
 // used (Grabbables.setPose, setSuction).
 
 import { describe, expect, it } from 'vitest';
-import type { Opening } from '../../src/input/DesktopInput';
-import { Grabbables } from '../../src/input/Grabbables';
-import { KeyboardInput } from '../../src/input/KeyboardInput';
+import type { Opening } from '../../src/input/desktop-input';
+import { Grabbables } from '../../src/input/grabbables';
+import { KeyboardInput } from '../../src/input/keyboard-input';
 import { parseExperimentValue } from '../../src/experiment/index';
 import { experimentModel } from '../../src/lab/experiment-run';
 import { frames, key } from './keyboard-helpers';

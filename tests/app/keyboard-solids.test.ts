@@ -4,9 +4,9 @@
 // poured) and is coppered; a funnel picked out of a burette's top is set down on the bench with
 // Shift+arrows, and carried back over the burette and let go it stands in its mouth again.
 import { describe, expect, it } from 'vitest';
-import type { Opening } from '../../src/input/DesktopInput';
-import { Grabbables } from '../../src/input/Grabbables';
-import { KeyboardInput } from '../../src/input/KeyboardInput';
+import type { Opening } from '../../src/input/desktop-input';
+import { Grabbables } from '../../src/input/grabbables';
+import { KeyboardInput } from '../../src/input/keyboard-input';
 import { parseExperimentValue } from '../../src/experiment/index';
 import { experimentModel } from '../../src/lab/experiment-run';
 import { frames, key } from './keyboard-helpers';

@@ -1,9 +1,9 @@
-// The points the focus ring, the fuzzers and the browser tests aim at (src/app/objectPoints.ts):
+// The points the focus ring, the fuzzers and the browser tests aim at (src/app/object-points.ts):
 // `dy` m up an object's own axis, in scene metres and through the view's projection, checked
 // against the rotation written out by hand.
 import { describe, expect, it } from 'vitest';
-import { clientPoint, worldPoint } from '../../src/app/objectPoints';
-import { Grabbables } from '../../src/input/Grabbables';
+import { clientPoint, worldPoint } from '../../src/app/object-points';
+import { Grabbables } from '../../src/input/grabbables';
 import { LAB_OFFSET } from '../../src/lab/layout';
 import { Quat } from '../../src/liquid/math/quat';
 import { Vec3 } from '../../src/liquid/math/vec3';

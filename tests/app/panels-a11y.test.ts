@@ -8,7 +8,7 @@ import { BENCH_HEIGHT, PreferencesStore, QUALITY_LEVELS } from '../../src/app/pr
 import { createI18n, LANGUAGES } from '../../src/i18n/index';
 import { Notebook } from '../../src/lesson/index';
 import { equivalencePoint, mountNotebookPanel } from '../../src/ui/index';
-import { mountPreferencesDialog } from '../../src/ui/PreferencesDialog';
+import { mountPreferencesDialog } from '../../src/ui/preferences-dialog';
 
 /** a strong base titrated with a strong acid: flat, a jump between 9.75 and 10.25 mL, flat */
 function titration(nb: Notebook): void {

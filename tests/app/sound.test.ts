@@ -5,7 +5,7 @@
 
 import { describe, expect, it } from 'vitest';
 import { PreferencesStore } from '../../src/app/preferences';
-import { LabSound } from '../../src/app/sound/LabSound';
+import { LabSound } from '../../src/app/sound/lab-sound';
 import type { LabReport } from '../../src/lab/report';
 
 class Param {

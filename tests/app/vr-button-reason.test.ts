@@ -3,7 +3,7 @@
 // locales carry the three reasons.
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { unavailableReason } from '../../src/input/vrButton';
+import { unavailableReason } from '../../src/input/vr-button';
 
 describe('VR button reasons', () => {
   it('names the reason', () => {

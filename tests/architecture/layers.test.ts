@@ -56,7 +56,7 @@ describe('the model layers', () => {
   }
 
   it('the guard itself sees a forbidden import and a DOM global', () => {
-    expect(importsOf(join(SRC, 'app', 'Lab.ts')).some((s) => s.includes('view/'))).toBe(true);
+    expect(importsOf(join(SRC, 'app', 'lab.ts')).some((s) => s.includes('view/'))).toBe(true);
     expect(DOM.test(code(join(SRC, 'app', 'main.ts')))).toBe(true);
   });
 });
@@ -124,7 +124,7 @@ describe('nothing imports the app', () => {
   }
 
   it('the guard sees an import of src/app from below', () => {
-    const from = join(SRC, 'view', 'LabView.ts');
+    const from = join(SRC, 'view', 'lab-view.ts');
     expect(importsIn("import { preferences } from '../app/preferences';").map((s) => layerOf(from, s))).toEqual(['app']);
     expect(importsIn("import type { Preferences } from '../app/preferences';").map((s) => layerOf(from, s))).toEqual(['app']);
     expect(importsIn("import { Quat } from '../liquid/math/quat';").map((s) => layerOf(from, s))).toEqual(['liquid']);
@@ -173,7 +173,7 @@ describe('src/app has no import circle', () => {
       graph.set(relative(SRC, f), to);
     }
     // the graph is the real one: the entry reaches the composition root
-    expect(graph.get(join('app', 'main.ts'))).toContain(join('app', 'labApp.ts'));
+    expect(graph.get(join('app', 'main.ts'))).toContain(join('app', 'lab-app.ts'));
     expect(findCircles(graph).map((c) => c.join(' → '))).toEqual([]);
   });
 
@@ -209,17 +209,17 @@ function firstLoad(entry: string): Set<string> {
 }
 
 describe('test-only code is not in the first load', () => {
-  const TEST_ONLY = [join('app', 'testHook.ts'), join('app', 'accessHook.ts'), ...files(join(SRC, 'app', 'fuzz')).map((f) => relative(SRC, f))];
+  const TEST_ONLY = [join('app', 'test-hook.ts'), join('app', 'access-hook.ts'), ...files(join(SRC, 'app', 'fuzz')).map((f) => relative(SRC, f))];
 
   it('the lab page loads the test hooks and the fuzzers only through import()', () => {
     const main = join(SRC, 'app', 'main.ts');
     const loaded = firstLoad(main);
     // the closure is the real one: it reaches the composition root, the lab and the view
-    for (const f of [join('app', 'labApp.ts'), join('app', 'Lab.ts'), join('view', 'LabView.ts')]) expect(loaded).toContain(f);
+    for (const f of [join('app', 'lab-app.ts'), join('app', 'lab.ts'), join('view', 'lab-view.ts')]) expect(loaded).toContain(f);
     expect(TEST_ONLY.filter((f) => loaded.has(f))).toEqual([]);
     // and they are still loaded when asked
     const lazy = importsIn(code(main)).filter((s) => !loadedWith(code(main)).includes(s));
-    expect(lazy).toEqual(expect.arrayContaining(['./testHook', './fuzz/index', './fuzz/listenerCount']));
+    expect(lazy).toEqual(expect.arrayContaining(['./test-hook', './fuzz/index', './fuzz/listener-count']));
   });
 
   it('the first-load reader follows static and side-effect imports, not type-only ones or import()', () => {

@@ -1,5 +1,5 @@
 // The instruments by keyboard in the browser (the pH meter and strips,
-// src/input/InstrumentKeys.ts): lesson 08 with only Tab and the instrument keys — P puts the
+// src/input/instrument-keys.ts): lesson 08 with only Tab and the instrument keys — P puts the
 // probe in the pH 6.86 buffer, K calibrates once the reading has settled, the same in the 4.01
 // buffer, P in the acetic acid and M reads it aloud, U dips a strip in the sodium carbonate. The
 // live region says each (read back from it), the report agrees (two calibration points, the

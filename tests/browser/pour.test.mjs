@@ -15,7 +15,7 @@ async function pourUntil(page, target, step, maxSteps) {
   return waitReport(page, (x) => x.containers['beaker-100'].volume_mL >= target, 15_000);
 }
 
-const GRAB_H = 0.095 * 0.6; // beaker-250 grab point above its base, m (Lab.ts: 0.6 × height)
+const GRAB_H = 0.095 * 0.6; // beaker-250 grab point above its base, m (lab.ts: 0.6 × height)
 
 export async function mousePour({ context, url, artifacts }) {
   const { page } = await openLab(context, url);

@@ -1,4 +1,4 @@
-// The burette's stopcock by touch (src/input/StopcockControl.ts): one finger on the
+// The burette's stopcock by touch (src/input/stopcock-control.ts): one finger on the
 // handle dragged up opens it (200 px from closed to fully open, so 60 px is 0.3), dragged down
 // closes it, and the finger on the handle neither picks up the burette nor orbits the camera;
 // the burette runs into the flask while it is open. CDP touch events → pointer events.

@@ -204,7 +204,7 @@ function edgeContrast(png, xEdge, y, outward) {
 }
 
 export async function glassEdgeIsVisibleAgainstBenchAndWall({ context, url, artifacts }) {
-  // at high the silhouette is traced through the wall (src/view/glassMaterial.ts); at medium and
+  // at high the silhouette is traced through the wall (src/view/glass-material.ts); at medium and
   // low a dark line stands for it: either way the edge must stand out
   try {
     for (const level of ['high', 'medium']) await glassEdgesAt(context, url, artifacts, level);

@@ -1,4 +1,4 @@
-// The glassware's tools in the emulated Quest 3 (IWER; src/input/XRTools.ts): the
+// The glassware's tools in the emulated Quest 3 (IWER; src/input/xr-tools.ts): the
 // burette's stopcock opened from a controller (the thumbstick, the trigger's pressure, a twist of
 // the grip) and from a hand (a pinch at the handle and a twist of the wrist), and the volumetric
 // pipettes' fillers worked by the trigger: 10 mL and then 25 mL transferred into the volumetric

@@ -7,7 +7,7 @@ import { parseExperimentValue } from '../../src/experiment';
 import { RESERVED_IDS } from '../../src/experiment/limits';
 import { readFileSync } from 'node:fs';
 import { LessonPlayer, lessonExperiment, parseLesson } from '../../src/lesson';
-import { LabTracker } from '../../src/lesson/LabTracker';
+import { LabTracker } from '../../src/lesson/lab-tracker';
 import { drawUnknowns } from '../../src/lesson/unknowns';
 import { preset } from '../../src/liquid/geometry/shape';
 import { Quat } from '../../src/liquid/math/quat';

@@ -49,7 +49,7 @@ describe('locales', () => {
   it('hold every string the app shows today (hud, VR button)', () => {
     const values = new Set(en.map((k) => get(RESOURCES.en, k) as string));
     const shown: string[] = [];
-    for (const f of ['src/app/hud.ts', 'src/input/vrButton.ts']) {
+    for (const f of ['src/app/hud.ts', 'src/input/vr-button.ts']) {
       const text = readFileSync(join(ROOT, f), 'utf8');
       for (const m of text.matchAll(/textContent = '([^']+)'/g)) shown.push(m[1]);
       for (const m of text.matchAll(/\bmk\('([^']+)'/g)) shown.push(m[1]);

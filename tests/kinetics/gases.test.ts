@@ -9,7 +9,7 @@ import { SYSTEM } from '../../src/chem/index';
 import { CO2_DEGAS, K_LIQUID_FILM, P_ATM, TAU_BUBBLE_S, henryConstant, HENRY } from '../../src/chem/kinetics/gases';
 import { RATE_PROCESSES } from '../../src/chem/kinetics/index';
 import { benchModel, freeBench } from '../../src/lab/bench-layout';
-import type { LabModel } from '../../src/lab/LabModel';
+import type { LabModel } from '../../src/lab/lab-model';
 import { runOf } from '../lab/helpers';
 
 /** 0.45 mol/L of carbonate in excess strong acid: all of it H2CO3 (CO₂(aq)), 13× the 0.0334 M it holds under 1 atm of CO₂. */

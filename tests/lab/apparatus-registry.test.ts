@@ -2,12 +2,12 @@
 // stopwatches of tests/fixtures/apparatus/stopwatch, added to the default kinds at construction,
 // take their op through the model's one door, count the steps they run in, are logged and
 // replayed, saved and restored, reset with the bench, and have their section of the report —
-// with LabModel.ts knowing nothing of them. The expected times are counted here, step by step.
+// with lab-model.ts knowing nothing of them. The expected times are counted here, step by step.
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { ActionRecorder } from '../../src/lab/action-log';
 import { DEFAULT_KINDS } from '../../src/lab/apparatus/registry';
-import { LabModel, type LabModelSpec } from '../../src/lab/LabModel';
+import { LabModel, type LabModelSpec } from '../../src/lab/lab-model';
 import { parseActionLog, replay } from '../../src/lab/replay';
 import { PRESETS } from '../../src/liquid/geometry/shape';
 import { Quat } from '../../src/liquid/math/quat';
@@ -86,8 +86,8 @@ describe('a kind of apparatus added from a folder and a registry line', () => {
     expect(() => new LabModel(spec(), { kinds: [...DEFAULT_KINDS, [{ ...stopwatches(['w']), codecs: [] }, ['after-world']]] })).toThrow(/op stopwatch has no log record/);
   });
 
-  it('needs no line in LabModel.ts', () => {
-    const src = readFileSync(new URL('../../src/lab/LabModel.ts', import.meta.url), 'utf8');
+  it('needs no line in lab-model.ts', () => {
+    const src = readFileSync(new URL('../../src/lab/lab-model.ts', import.meta.url), 'utf8');
     expect(src).not.toMatch(/stopwatch/i);
   });
 });

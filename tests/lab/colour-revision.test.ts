@@ -4,7 +4,7 @@
 // liquid arrives, diffuses, or its chemistry changes the colour. The display passes are checked
 // against the per-cell API they stand for (the plane's colourAt at each row's height).
 import { describe, expect, it } from 'vitest';
-import { LiquidColours } from '../../src/view/LiquidColours';
+import { LiquidColours } from '../../src/view/liquid-colours';
 import { runOf } from './helpers';
 
 function bench() {

@@ -7,7 +7,7 @@
 // newer shares (dispenser poses, inversions, tubes) still restores.
 import { describe, expect, it } from 'vitest';
 import { ActionRecorder } from '../../src/lab/action-log';
-import { type KindOp, type LabOp, LabModel, type LabModelSpec, type LabRecorder } from '../../src/lab/LabModel';
+import { type KindOp, type LabOp, LabModel, type LabModelSpec, type LabRecorder } from '../../src/lab/lab-model';
 import { parseActionLog, replay } from '../../src/lab/replay';
 import { PRESETS } from '../../src/liquid/geometry/shape';
 import { Quat } from '../../src/liquid/math/quat';

@@ -9,7 +9,7 @@
 import { describe, expect, it } from 'vitest';
 import { ActionRecorder } from '../../src/lab/action-log';
 import { benchModel, freeBench } from '../../src/lab/bench-layout';
-import type { LabModel } from '../../src/lab/LabModel';
+import type { LabModel } from '../../src/lab/lab-model';
 import { HOTPLATE } from '../../src/lab/layout';
 import { parseActionLog, replay } from '../../src/lab/replay';
 import { Quat } from '../../src/liquid/math/quat';

@@ -7,7 +7,7 @@
 // lattices are not in a snapshot, so only the chemistry is compared here.)
 import { describe, expect, it } from 'vitest';
 import { benchModel, freeBench } from '../../src/lab/bench-layout';
-import type { LabModel } from '../../src/lab/LabModel';
+import type { LabModel } from '../../src/lab/lab-model';
 import { HOTPLATE } from '../../src/lab/layout';
 import { Quat } from '../../src/liquid/math/quat';
 import { Vec3 } from '../../src/liquid/math/vec3';

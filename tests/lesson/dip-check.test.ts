@@ -10,7 +10,7 @@ import { parseExperimentValue } from '../../src/experiment/index';
 import { experimentModel } from '../../src/lab/experiment-run';
 import { evaluateCheck } from '../../src/lesson/checks';
 import { parseLesson } from '../../src/lesson/index';
-import { playThrough } from '../../src/lesson/playThrough';
+import { playThrough } from '../../src/lesson/play-through';
 
 function bench() {
   const file = {

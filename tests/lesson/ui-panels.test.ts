@@ -91,7 +91,7 @@ describe('notebook panel and language switcher', () => {
 
 describe('VR lesson board text', () => {
   it('wraps English by words and Japanese by characters', async () => {
-    const { wrapLines: wrap } = await import('../../src/view/textWrap');
+    const { wrapLines: wrap } = await import('../../src/view/text-wrap');
     const ctx = { measureText: (s: string) => ({ width: s.length * 10 }) as TextMetrics };
     expect(wrap(ctx, 'Add ten drops of silver nitrate', 100)).toEqual(['Add ten', 'drops of', 'silver', 'nitrate']);
     expect(wrap(ctx, '硝酸銀水溶液を十滴加えましょう', 50)).toEqual(['硝酸銀水溶', '液を十滴加', 'えましょう']);

@@ -3,7 +3,7 @@
 // learner's scope only, with what the LMS kept taking precedence for the player.
 import { describe, expect, it } from 'vitest';
 import { browserLearnerId, LEARNER_KEY } from '../../src/app/learner';
-import { parseLearnerParams } from '../../src/app/learnerParams';
+import { parseLearnerParams } from '../../src/app/learner-params';
 import { keepProgress, loadProgress, ScopedKV } from '../../src/app/progress';
 import { LessonPlayer } from '../../src/lesson/index';
 import { MemoryKV } from '../../src/storage/kv';

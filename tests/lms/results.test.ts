@@ -6,7 +6,7 @@
 import { describe, expect, it } from 'vitest';
 import { LessonPlayer } from '../../src/lesson/index';
 import { Cmi5Client, type FetchLike } from '../../src/lms/index';
-import { basicAuth, fetchStatements, LrsError } from '../../src/lms/lrsQuery';
+import { basicAuth, fetchStatements, LrsError } from '../../src/lms/lrs-query';
 import { durationSeconds, resultsCsv, summarise } from '../../src/lms/results';
 import { loadLesson } from '../lesson/helpers';
 

@@ -1,4 +1,4 @@
-// A glass's liquid shows its interior plane where the model has it (src/view/ContainerMesh.ts):
+// A glass's liquid shows its interior plane where the model has it (src/view/container-mesh.ts):
 // as soon as the glass is drawn, the plane texture is mapped by the model's own plane (its
 // radius, row height and rows), not only after the glass first changes; a glass whose colour
 // changed (a drop landed in it) is read again in parts of the frame's budget of cells, and one
@@ -7,7 +7,7 @@ import type { Mesh, ShaderMaterial, Vector4 } from 'three';
 import { describe, expect, it } from 'vitest';
 import { parseExperimentValue } from '../../src/experiment/index';
 import { experimentModel } from '../../src/lab/experiment-run';
-import { ContainerMesh } from '../../src/view/ContainerMesh';
+import { ContainerMesh } from '../../src/view/container-mesh';
 import { Quat } from '../../src/liquid/math/quat';
 import { Vec3 } from '../../src/liquid/math/vec3';
 

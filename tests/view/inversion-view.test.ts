@@ -1,4 +1,4 @@
-// The volumetric flask drawn inverting (src/view/inversionView.ts): on the real lab
+// The volumetric flask drawn inverting (src/view/inversion-view.ts): on the real lab
 // model's inversion count (LabModel.invert), the drawn flask turns over about its mid-height and
 // back: half way through (0.8 s) its axis points straight down and the mid-height point has not
 // moved, at the end it is posed as the model has it; two inversions are drawn one after the
@@ -8,7 +8,7 @@ import { Group, Vector3 } from 'three';
 import { describe, expect, it } from 'vitest';
 import { parseExperimentValue } from '../../src/experiment/index';
 import { experimentModel } from '../../src/lab/experiment-run';
-import { INVERT_VIEW_S, InversionView, inversionAngle } from '../../src/view/inversionView';
+import { INVERT_VIEW_S, InversionView, inversionAngle } from '../../src/view/inversion-view';
 
 function bench() {
   const file = {

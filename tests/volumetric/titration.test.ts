@@ -3,7 +3,7 @@
 // the model's inputs) finds the phenolphthalein end point within 0.05 mL of the equivalence
 // volume c_b·V_b / c_a, read off the burette's scale (reading_mL) as a learner would.
 import { describe, expect, it } from 'vitest';
-import type { LabDriver, LabModel } from '../../src/lab/LabModel';
+import type { LabDriver, LabModel } from '../../src/lab/lab-model';
 import { runOf } from '../lab/helpers';
 
 const apparatus = (cBase: number, actions: unknown[] = []) => ({

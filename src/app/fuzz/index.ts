@@ -9,11 +9,11 @@ import type { WebGLRenderer } from 'three';
 import type { Object3D } from 'three';
 import { type ActionLogData, ActionRecorder } from '../../lab/action-log';
 import { checkWorld } from '../../lab/assertions';
-import type { LabModel } from '../../lab/LabModel';
-import { DesktopFuzzer } from './DesktopFuzzer';
-import { checkGpuBuffers } from './gpuBuffers';
-import { listenerCount } from './listenerCount';
-import { type EmulatedDevice, XRFuzzer } from './XRFuzzer';
+import type { LabModel } from '../../lab/lab-model';
+import { DesktopFuzzer } from './desktop-fuzzer';
+import { checkGpuBuffers } from './gpu-buffers';
+import { listenerCount } from './listener-count';
+import { type EmulatedDevice, XRFuzzer } from './xr-fuzzer';
 
 /** The parts of the Lab the hardening tools use. */
 export interface HardenedLab {

@@ -7,12 +7,12 @@
 //     pouring in mid-air).
 // Reset itself (asking first, then LabModel.reset) is the Lab's. A lesson's lab is saved under
 // the learner's scope, so another learner or seed never gets it back. The tests read its status
-// through `window.meniscusAutosave`, which the lazily loaded test hook installs (src/app/testHook.ts).
+// through `window.meniscusAutosave`, which the lazily loaded test hook installs (src/app/test-hook.ts).
 
 import { IndexedDbKV, type KeyValueStore } from '../../lesson/autosave';
-import type { Lab } from '../Lab';
+import type { Lab } from '../lab';
 import type { Notices } from '../faults/notice';
-import { LabAutosave, type NoticeKind } from './LabAutosave';
+import { LabAutosave, type NoticeKind } from './lab-autosave';
 
 export interface PersistOptions {
   notices: Notices;

@@ -6,7 +6,7 @@
 import './results.css';
 import { createI18n, pickLanguage } from '../../i18n/index';
 import { mountLanguageSwitcher } from '../../ui/index';
-import { mountResultsPage } from './ResultsPage';
+import { mountResultsPage } from './results-page';
 
 function savedLanguage(): string | null {
   try {

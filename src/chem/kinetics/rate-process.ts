@@ -7,7 +7,7 @@
 // step, so a fast process never overshoots its equilibrium or takes more than is present).
 // Pure TypeScript, no DOM. Units: mol, mol/s, L, K, m².
 
-import type { Speciation } from '../Speciation';
+import type { Speciation } from '../speciation';
 
 /** What a rate law may read about one container's liquid. */
 export interface RateState {

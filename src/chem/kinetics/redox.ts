@@ -17,7 +17,7 @@ import * as pm from '../../liquid/math/portable';
 import { debyeHuckelA, debyeHuckelB, lnGammaInto } from '../activity';
 import { REDOX_COUPLES, type RedoxCouple } from '../data/redox-couples';
 import { SYSTEM } from '../database';
-import type { Speciation } from '../Speciation';
+import type { Speciation } from '../speciation';
 import type { RateProcess, RateState } from './rate-process';
 
 const NC = SYSTEM.nComp;

@@ -1,9 +1,9 @@
 // The burettes' stopcocks: turned by the mouse's wheel or a drag on the handle and by touch
-// (src/input/StopcockControl.ts), by the controllers and hands (src/input/XRTools.ts), and by the
+// (src/input/stopcock-control.ts), by the controllers and hands (src/input/xr-tools.ts), and by the
 // keyboard (KeyboardInput's stopcock keys). Opening 0 (closed) … 1 (fully open).
 
 import type { BuretteViewPart } from '../../view/apparatus/burette';
-import { StopcockControl } from '../StopcockControl';
+import { StopcockControl } from '../stopcock-control';
 import type { ApparatusInput } from './kind';
 
 export const buretteInput: ApparatusInput<BuretteViewPart> = {

@@ -1,10 +1,10 @@
 // The instruments: a click takes a probe into a glass or back, calibrates a meter in the buffer
-// its probe is in, dips a strip (src/input/InstrumentControl.ts); the keys P, K, M, U, G do the
-// same from the bench list (src/input/InstrumentKeys.ts). pH, °C.
+// its probe is in, dips a strip (src/input/instrument-control.ts); the keys P, K, M, U, G do the
+// same from the bench list (src/input/instrument-keys.ts). pH, °C.
 
 import type { InstrumentsViewPart } from '../../view/apparatus/instruments';
-import { InstrumentControl } from '../InstrumentControl';
-import { InstrumentKeys } from '../InstrumentKeys';
+import { InstrumentControl } from '../instrument-control';
+import { InstrumentKeys } from '../instrument-keys';
 import type { ApparatusInput } from './kind';
 
 export const instrumentsInput: ApparatusInput<InstrumentsViewPart> = {

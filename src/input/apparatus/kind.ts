@@ -6,10 +6,10 @@
 
 import type { Camera } from 'three';
 import type { Label } from '../../lab/layout';
-import type { LabModel } from '../../lab/LabModel';
-import type { Grabbable } from '../Grabbables';
-import type { KeyboardActions } from '../KeyboardInput';
-import type { XRToolActions } from '../XRTools';
+import type { LabModel } from '../../lab/lab-model';
+import type { Grabbable } from '../grabbables';
+import type { KeyboardActions } from '../keyboard-input';
+import type { XRToolActions } from '../xr-tools';
 
 export type Translate = (key: string, values?: Record<string, string | number>) => string;
 

@@ -1,4 +1,4 @@
-// The volumetric pipettes' fillers: the controllers' trigger (src/input/XRTools.ts) and the
+// The volumetric pipettes' fillers: the controllers' trigger (src/input/xr-tools.ts) and the
 // keyboard's filler keys (KeyboardInput) draw, hold, fill to the mark and deliver. Volumes m³.
 
 import type { ApparatusInput } from './kind';

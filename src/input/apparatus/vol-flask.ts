@@ -1,5 +1,5 @@
 // The stoppered volumetric flasks: a held one is inverted once by the controller's trigger
-// (src/input/XRTools.ts), through the model's invert.
+// (src/input/xr-tools.ts), through the model's invert.
 
 import type { ApparatusInput } from './kind';
 

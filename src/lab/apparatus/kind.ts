@@ -9,7 +9,7 @@ import type { LiquidWorld } from '../../liquid/world';
 import type { LabBench } from '../lab-builder';
 import type { LabChemistry } from '../lab-chemistry';
 import type { LabSnapshot } from '../lab-snapshot';
-import type { LabModelSpec } from '../LabModel';
+import type { LabModelSpec } from '../lab-model';
 import type { KindOp } from './ops';
 
 /** Where in a fixed step a kind's step runs: before the world's step, after it, or after the chemistry's. */

@@ -1,7 +1,7 @@
 // pH test strips, universal indicator paper: a pad of strips; each dip wets a fresh
 // strip in the liquid at the glass's surface (the top of the interior plane, where a strip
 // dipped a few mm meets it), and the strip takes the universal indicator's colour at the pH of
-// that local mixture (src/chem/indicatorPaper.ts), to compare with the printed chart. A strip
+// that local mixture (src/chem/indicator-paper.ts), to compare with the printed chart. A strip
 // keeps its colour once dipped (it does not dry or bleed here). Units: pH, m.
 
 import { nearestChartPH, paperColour } from '../../chem/index';

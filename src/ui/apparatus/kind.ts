@@ -5,7 +5,7 @@
 // It reads the model's typed report and parts; it writes nothing. Access appends what the
 // registered kinds say (registry.ts) to the labels it builds for every object.
 
-import type { LabModel } from '../../lab/LabModel';
+import type { LabModel } from '../../lab/lab-model';
 import type { LabReport } from '../../lab/report';
 
 /** a locale key and its values → text (I18n's t) */

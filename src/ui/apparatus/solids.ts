@@ -2,7 +2,7 @@
 // or on the bottom — how much of an ice cube has melted, and the copper plated on a metal. mL, mg.
 
 import type { SolidReport } from '../../lab/solids-lab';
-import { fmtVolume } from '../volumeText';
+import { fmtVolume } from '../volume-text';
 import type { ApparatusDescription, Translate } from './kind';
 
 /** a metal is described as coppered from this much plated copper, mg */

@@ -1,7 +1,7 @@
-// Gas bubbles, the froth of their hold-up and the delivery tubes (src/view/bubblesView.ts),
+// Gas bubbles, the froth of their hold-up and the delivery tubes (src/view/bubbles-view.ts),
 // on a bench where some liquid can release a gas. Units: m, s.
 
-import { BubblesView } from '../bubblesView';
+import { BubblesView } from '../bubbles-view';
 import type { ApparatusView } from './kind';
 
 export const gasView: ApparatusView = {

@@ -1,11 +1,11 @@
-// The hot plates and their stirrers: each plate's body (src/view/solidsView.ts), and the heaters'
-// glow, lamp and display (src/view/heaterView.ts), which follow each plate's setting and its top's
+// The hot plates and their stirrers: each plate's body (src/view/solids-view.ts), and the heaters'
+// glow, lamp and display (src/view/heater-view.ts), which follow each plate's setting and its top's
 // temperature. Units: m, s, °C.
 
 import { HOTPLATE } from '../../lab/layout';
 import { PLATE_HALF_WIDTH } from '../../lab/solids-lab';
-import { HeaterView } from '../heaterView';
-import { hotplateMesh } from '../solidsView';
+import { HeaterView } from '../heater-view';
+import { hotplateMesh } from '../solids-view';
 import type { ApparatusView } from './kind';
 
 export const hotplateView: ApparatusView = {

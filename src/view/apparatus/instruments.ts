@@ -1,9 +1,9 @@
 // The instruments: the pH meter's display and probe, the thermometer, the strips and their chart
-// (src/view/instrumentsView.ts); their probes and strips are what the mouse takes
+// (src/view/instruments-view.ts); their probes and strips are what the mouse takes
 // (src/input/apparatus/instruments.ts). Units: m.
 
-import type { InstrumentTarget } from '../instrumentsView';
-import { InstrumentsView } from '../instrumentsView';
+import type { InstrumentTarget } from '../instruments-view';
+import { InstrumentsView } from '../instruments-view';
 import type { ApparatusView, ApparatusViewPart } from './kind';
 
 export interface InstrumentsViewPart extends ApparatusViewPart {

@@ -4,7 +4,7 @@
 // part (registry.ts) and calls their syncs from one loop. Units: SI (m, s).
 
 import type { Object3D } from 'three';
-import type { LabModel } from '../../lab/LabModel';
+import type { LabModel } from '../../lab/lab-model';
 import type { StopcockMesh, StopcockView } from '../instruments';
 
 /** What a view part may add to the drawn lab (LabView fits it as it is). */

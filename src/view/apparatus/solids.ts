@@ -1,9 +1,9 @@
-// The solid bodies (ice, marble, zinc, iron, the stir bar), drawn as props (src/view/solidsView.ts):
+// The solid bodies (ice, marble, zinc, iron, the stir bar), drawn as props (src/view/solids-view.ts):
 // posed as their grabbables each frame by the lab, and here sized as they melt and coated with
 // the copper plated on them. Units: m, m², mg.
 
 import type { Object3D } from 'three';
-import { setSolidCoating, setSolidSize, solidMesh } from '../solidsView';
+import { setSolidCoating, setSolidSize, solidMesh } from '../solids-view';
 import type { ApparatusView } from './kind';
 
 export const solidsView: ApparatusView = {

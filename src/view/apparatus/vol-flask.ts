@@ -1,9 +1,9 @@
 // The stoppered volumetric flasks, drawn turning over each time the model inverts one
-// (src/view/inversionView.ts draws the turn). Units: m, s.
+// (src/view/inversion-view.ts draws the turn). Units: m, s.
 
 import type { Object3D } from 'three';
 import { hasStopper } from '../../lab/vol-flask';
-import { InversionView } from '../inversionView';
+import { InversionView } from '../inversion-view';
 import type { ApparatusView } from './kind';
 
 export const volFlaskView: ApparatusView = {
