@@ -1,6 +1,11 @@
-// `npm run bench [-- --json] [-- --only NAME]`: times every benchmark case per 90 Hz frame of
-// simulated time and reports median and p95 ms. Targets are reported, never asserted.
+// `npm run bench [-- --json] [-- --only NAME] [-- --same-process]`: times every benchmark case per
+// 90 Hz frame of simulated time and reports median and p95 ms. Targets are reported, never asserted.
 // An allocation probe measures the heap across the step loop of a case (after GC).
+// Each case runs in a process of its own (as a lab page runs one bench): run one after another in
+// one process, the earlier cases' shapes leave the JIT's inline caches polymorphic and slow the
+// later ones (lab-default measured 0.95 ms after the liquid and colour cases, 0.60 ms alone).
+// --same-process runs them all in this one, as before.
+import { execFileSync } from 'node:child_process';
 import { existsSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import type { BenchCase } from './case';
@@ -46,14 +51,23 @@ function run(c: BenchCase): Result {
   return r;
 }
 
+/** One case in a fresh Node process (this script with --only), its result read from its JSON. */
+function runAlone(name: string): Result {
+  const out = execFileSync(process.execPath, [...process.execArgv, fileURLToPath(import.meta.url), '--only', name, '--json'], { encoding: 'utf8', stdio: ['ignore', 'pipe', 'inherit'] });
+  const found = (JSON.parse(out) as Result[]).find((r) => r.case === name);
+  if (!found) throw new Error(`bench: the case ${name} reported nothing`);
+  return found;
+}
+
 const args = process.argv.slice(2);
 const json = args.includes('--json');
 const only = args.includes('--only') ? args[args.indexOf('--only') + 1] : null;
 const cases = [...liquidCases, ...(await optional('./colour.ts', 'colourCases')), ...(await optional('./lab.ts', 'labCases')), ...(await optional('./chem.ts', 'chemCases')), ...(await optional('./solids.ts', 'solidsCases')), ...(await optional('./films.ts', 'filmCases'))];
 const results: Result[] = [];
+const isolate = !only && !args.includes('--same-process');
 for (const c of cases) {
   if (only && c.name !== only) continue;
-  const r = run(c);
+  const r = isolate ? runAlone(c.name) : run(c);
   results.push(r);
   if (!json) console.log(`${r.case.padEnd(18)} median ${r.median_ms.toFixed(3).padStart(8)} ms   p95 ${r.p95_ms.toFixed(3).padStart(8)} ms   (${r.frames} frames${r.heap_growth_kB !== undefined ? `, heap ${r.heap_growth_kB} kB` : ''})`);
 }
