@@ -3,6 +3,7 @@
 // (seed, lesson id, unknown id), so it is reproducible, and different seeds give different
 // values. PRNG: mulberry32 seeded with a 32-bit FNV-1a hash.
 
+import { Rng } from '../liquid/math/rng';
 import type { UnknownData } from './schema';
 
 /** 32-bit FNV-1a of a string's UTF-16 code units. */
@@ -17,14 +18,8 @@ export function hash32(s: string): number {
 
 /** mulberry32: a small, fast, well-mixed 32-bit PRNG; returns [0, 1). */
 export function mulberry32(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
+  const rng = new Rng(seed);
+  return () => rng.next();
 }
 
 /** One learner's value of one unknown: uniform in [min, max], rounded to its decimals. */

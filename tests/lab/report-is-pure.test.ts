@@ -6,6 +6,7 @@
 // view's colour reads, the puddle's cells). The runs must end in the same bits: the same report
 // and the same snapshot, so a report is a function of the inputs alone. And a session read while
 // it is recorded (as the browser's is) replays headless, never read, to the same bits.
+import { Rng } from '../../src/liquid/math/rng';
 import { describe, expect, it } from 'vitest';
 import { ActionRecorder } from '../../src/lab/action-log';
 import { benchModel, freeBench } from '../../src/lab/bench-layout';
@@ -17,17 +18,6 @@ import { Vec3 } from '../../src/liquid/math/vec3';
 
 const STEPS = 3000;
 
-/** a small seeded generator (mulberry32), so the reads fall at the same irregular steps every run */
-function rng(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 const q = new Quat();
 
@@ -66,7 +56,9 @@ function readAll(m: LabModel, buf: Float32Array, rgb: number[]): void {
 
 /** Runs the inputs for `steps` steps on `m`, read at random moments when `read`; returns how many reads were made. */
 function drive(m: LabModel, steps: number, read: boolean): number {
-  const next = rng(20261225);
+  // a seeded generator, so the reads fall at the same irregular steps every run
+  const gen = new Rng(20261225);
+  const next = () => gen.next();
   const buf = new Float32Array(1 << 16);
   const rgb = [0, 0, 0];
   let reads = 0;
