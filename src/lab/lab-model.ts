@@ -55,6 +55,12 @@ export interface LabRecorder {
   step(): void;
 }
 
+/** The kinds' state a replica shows (LabModel.kindState). */
+export interface KindState {
+  shares: LabSnapshot;
+  held: Record<string, unknown>;
+}
+
 /** Writes inputs before each fixed step (the script driver). `finished` detaches it. */
 export interface LabDriver {
   beforeStep(model: LabModel): void;
@@ -341,6 +347,25 @@ export class LabModel {
     const snap = snapshotLab(this.world, this.bench, now);
     for (const part of this.parts.values()) part.snapshot?.(snap);
     return snap;
+  }
+
+  /** Each kind's share of a snapshot, and what hands hold on it that a save leaves out: what a replica of this bench shows of its kinds (src/lab/mirror). A pure read. */
+  kindState(): KindState {
+    const shares = {} as LabSnapshot;
+    const held: Record<string, unknown> = {};
+    for (const [name, part] of this.parts) {
+      part.snapshot?.(shares);
+      if (part.held) held[name] = part.held();
+    }
+    return { shares, held };
+  }
+
+  /** Shows a kindState() of the same bench (on a replica: nothing is logged, no step runs). */
+  showKindState(s: KindState): void {
+    for (const [name, part] of this.parts) {
+      part.restore?.(s.shares);
+      if (part.hold && name in s.held) part.hold(s.held[name]);
+    }
   }
 
   // ——— the default kinds, by their old names ———

@@ -63,6 +63,10 @@ export interface Apparatus {
   restore?(from: LabSnapshot): void;
   /** its sections of the report, by key */
   report?(): Record<string, unknown>;
+  /** what hands hold on it that a save leaves out (a squeezed bottle, a pipette's filler): a replica of the bench on another thread shows it (src/lab/mirror) */
+  held?(): unknown;
+  /** shows what held() gave, on a replica, after its share was restored */
+  hold?(held: unknown): void;
 }
 
 export interface ApparatusKind<A extends Apparatus = Apparatus> {

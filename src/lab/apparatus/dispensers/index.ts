@@ -94,6 +94,16 @@ export class Dispensers implements Apparatus {
     setShare(into, 'dispensers', o);
   }
 
+  /** the wash bottles squeezed now */
+  held(): string[] {
+    return [...this.washBottles.values()].filter((w) => w.squeezing).map((w) => w.id);
+  }
+
+  hold(held: unknown): void {
+    const on = new Set(Array.isArray(held) ? held : []);
+    for (const w of this.washBottles.values()) w.squeezing = on.has(w.id);
+  }
+
   /** Squeezes let go; saved poses put back (a save from before poses were saved leaves them where they are). */
   restore(from: LabSnapshot): void {
     for (const w of this.washBottles.values()) w.squeezing = false;

@@ -68,6 +68,20 @@ export class Pipettes implements Apparatus {
   restore(): void {
     for (const p of this.pipettes.values()) p.mode = 'hold';
   }
+
+  held(): Record<string, Pipette['mode']> {
+    const o: Record<string, Pipette['mode']> = {};
+    for (const p of this.pipettes.values()) o[p.id] = p.mode;
+    return o;
+  }
+
+  hold(held: unknown): void {
+    const o = (held ?? {}) as Record<string, unknown>;
+    for (const p of this.pipettes.values()) {
+      const m = o[p.id] as Pipette['mode'];
+      if (SUCTION_MODES.includes(m)) p.mode = m;
+    }
+  }
 }
 
 export const pipettes: ApparatusKind<Pipettes> = {
