@@ -1,4 +1,34 @@
-import { defineConfig } from 'vite';
+import { fileURLToPath } from 'node:url';
+import { defineConfig, type Plugin } from 'vite';
+
+const WORKER = fileURLToPath(new URL('./src/app/model-host/model-worker.ts', import.meta.url));
+
+/**
+ * The model's module worker as one more entry of the app's own build (not Vite's separate worker
+ * build), so it shares the model's chunks with the page: the model's code is downloaded once,
+ * not once for the page's replica and again for the worker. `virtual:model-worker-url` is the
+ * worker entry's URL (hashed, relative to the importing chunk); in the dev server, the source.
+ */
+function modelWorker(): Plugin {
+  let ref = '';
+  let build = false;
+  return {
+    name: 'meniscus-model-worker',
+    configResolved(c) {
+      build = c.command === 'build';
+    },
+    buildStart() {
+      if (build) ref = this.emitFile({ type: 'chunk', id: WORKER, name: 'model-worker' });
+    },
+    resolveId(id) {
+      return id === 'virtual:model-worker-url' ? '\0model-worker-url' : null;
+    },
+    load(id) {
+      if (id !== '\0model-worker-url') return null;
+      return build ? `export default import.meta.ROLLUP_FILE_URL_${ref};` : `export default new URL('/@fs${WORKER}', location.href).href;`;
+    },
+  };
+}
 
 // Relative base so dist/ works from any path (and from file-based packaging later).
 // three.js is split into its own chunk; the lab's own code stays small. The three chunk is
@@ -6,6 +36,7 @@ import { defineConfig } from 'vite';
 // Two pages: the lab (index.html) and the teacher's results view (results.html, issue 14).
 export default defineConfig({
   base: './',
+  plugins: [modelWorker()],
   build: {
     outDir: 'dist',
     target: 'es2022',

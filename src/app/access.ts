@@ -105,7 +105,7 @@ export class Access implements AccessPart {
       },
       onFocus: () => undefined,
     });
-    lab.model.onDrop((_t, id, mL) => {
+    lab.host.onDrop((_t, id, mL) => {
       const d = this.drops.get(id) ?? { n: 0, mL: 0 };
       d.n++;
       d.mL += mL;

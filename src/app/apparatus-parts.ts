@@ -14,6 +14,7 @@ import type { ApparatusDescription, ApparatusDescriptionContext, ApparatusDescri
 import { DEFAULT_DESCRIPTIONS } from '../ui/apparatus/registry';
 import type { ApparatusScene, ApparatusView, ApparatusViewFrame, ApparatusViewPart } from '../view/apparatus/kind';
 import { DEFAULT_VIEWS } from '../view/apparatus/registry';
+import type { GasView } from '../view/bubbles-view';
 import type { ApparatusPorts } from './lab-ports';
 
 /** Each layer's lines (a bench with an extra kind passes [...DEFAULT_VIEWS, mine], …). */
@@ -53,10 +54,12 @@ export class ApparatusParts implements ApparatusPorts {
     input: ApparatusInputContext | null,
     describe: ApparatusDescriptionContext,
     registries: ApparatusRegistries = DEFAULT_REGISTRIES,
+    /** the chemistry's displays when `model` is a replica of the model on the worker */
+    displays: GasView | null = null,
   ) {
     for (const v of registries.views) {
       if (!onBench(model, v.name)) continue;
-      const part = v.build({ model, scene });
+      const part = v.build({ model, scene, displays });
       if (!part) continue;
       this.drawn.set(v.name, part);
       if (part.sync) this.perFrame.push((f) => part.sync?.(f));

@@ -34,6 +34,8 @@ export class FrameStats {
   readonly frame = new Ring(600);
   /** the part of js that is not world.advance: input, prop and view sync, HUD, ms */
   readonly view = new Ring(600);
+  /** the model's own time per frame on its worker, ms (empty while the model runs in this thread: then it is js − view) */
+  readonly model = new Ring(600);
   /** world steps taken per frame */
   readonly steps = new Ring(600);
   frames = 0;
@@ -60,7 +62,8 @@ export class FrameStats {
     const vw = this.view.values();
     // js and view are pushed together each frame, so the same index is the same frame: the
     // model's time in that frame is what js has beyond the rest
-    const model = js.map((v, i) => v - vw[i]);
+    const worker = this.model.values();
+    const model = worker.length ? worker : js.map((v, i) => v - vw[i]);
     return {
       model_ms_median: quantile(model, 0.5),
       model_ms_p95: quantile(model, 0.95),

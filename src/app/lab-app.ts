@@ -13,8 +13,12 @@
 // the lesson session and its panels come last. No part builds another or holds another's class.
 
 import { createI18n, type I18n, type Language, pickLanguage } from '../i18n/index';
-import { freeBench } from '../lab/bench-layout';
-import { LessonSession, lessonLayout, lessonScript, Notebook } from '../lesson/index';
+import { benchModel, freeBench } from '../lab/bench-layout';
+import type { LabModel } from '../lab/lab-model';
+import { LessonSession, lessonLayout, lessonScript, Notebook, sampleEvery } from '../lesson/index';
+import { InThreadHost, type ModelHost } from './model-host/model-host';
+import workerUrl from 'virtual:model-worker-url';
+import { type WorkerHostOptions, type WorkerPort, WorkerHost } from './model-host/worker-host';
 import type { KeyValueStore } from '../storage/kv';
 import { Access } from './access';
 import { Lab } from './lab';
@@ -32,6 +36,8 @@ export interface LessonParams {
   replay: number;
   /** lab seconds per wall second for the learner's own hands (1–8; tests of slow deliveries), 1 by default */
   speed: number;
+  /** the model runs in a module worker (?worker=off: in the page's own thread) */
+  worker: boolean;
 }
 
 /** ?lesson, ?lang and ?replay, checked against fixed vocabularies (the lesson id against the shipped list, later). */
@@ -45,6 +51,7 @@ export function parseLessonParams(search: string): LessonParams {
     lang: q.get('lang'),
     replay: Number.isFinite(replay) ? Math.max(0, Math.min(8, replay)) : 0,
     speed: Number.isFinite(speed) ? Math.max(1, Math.min(8, speed)) : 1,
+    worker: q.get('worker') !== 'off',
   };
 }
 
@@ -86,6 +93,10 @@ export interface LabAppOptions {
   kv: KeyValueStore;
   /** save progress (off for ?autosave=off and the fuzzer) */
   save: boolean;
+  /** keep the model in the page's thread whatever the URL says (the fuzzers and ?ea check the world every step) */
+  inThread?: boolean;
+  /** told when the model's worker died and was restarted from its last snapshot */
+  onModelRestart?: () => void;
 }
 
 export interface LabApp {
@@ -99,6 +110,22 @@ export interface LabApp {
   /** this learner's storage (progress and, for a lesson, the lab's autosave) */
   scoped: ScopedKV;
   progress: LessonProgress | null;
+}
+
+/**
+ * The model's host: a module worker with a replica of `model` here, or `model` itself in this
+ * thread (?worker=off, the fuzzers, or a worker that cannot start: the lab still runs, slower).
+ */
+async function modelHost(model: LabModel, worker: boolean, o: WorkerHostOptions): Promise<ModelHost> {
+  if (!worker || typeof Worker === 'undefined') return new InThreadHost(model);
+  try {
+    const spawn = () => new Worker(workerUrl, { type: 'module', name: 'meniscus-model' }) as unknown as WorkerPort;
+    return await WorkerHost.start(model, spawn, o);
+  } catch (e) {
+    console.warn(`the model runs in the page's thread: ${e instanceof Error ? e.message : String(e)}`);
+    model.replicaOf(null);
+    return new InThreadHost(model);
+  }
 }
 
 export async function createLabApp(root: HTMLElement, opts: LabAppOptions): Promise<LabApp> {
@@ -116,15 +143,18 @@ export async function createLabApp(root: HTMLElement, opts: LabAppOptions): Prom
   const player = progress?.player ?? null;
   const layout = lesson && player ? lessonLayout(lesson, player.unknowns) : freeBench();
   const prefs = preferences();
-  const lab = new Lab(root, layout, i18n, prefs, { particles: opts.particles });
+  const bench = { lesson: lesson && player ? lesson.id : null, unknowns: player?.unknowns ?? {} };
+  const model = benchModel(layout);
+  const host = await modelHost(model, p.worker && !opts.inThread, { bench, drive: replaying, reportEveryFrame: navigator.webdriver === true, sampleEvery: sampleEvery(model.dt), onRestart: () => opts.onModelRestart?.() });
+  const lab = new Lab(root, layout, i18n, prefs, host, { particles: opts.particles });
   const access = new Access(lab, root, prefs);
   lab.attach(access);
   lab.timeScale = p.speed;
   if (lesson && player && replaying) {
-    lab.model.drive(lessonScript(lesson, player.unknowns, lab.model.dt));
+    if (host.thread === 'main') lab.model.drive(lessonScript(lesson, player.unknowns, lab.model.dt));
     lab.timeScale = p.replay;
   }
-  const session = new LessonSession(lab.model, lesson, { notebook, ...(player ? { player } : {}) });
+  const session = new LessonSession(host, lesson, { notebook, ...(player ? { player } : {}) });
   const ui = new LessonUI(lab, session, i18n, root, { onLanguage: saveLanguage, ...(opts.showSeed ? { learnerId: opts.seed } : {}) });
   return { lab, access, session, ui, i18n, replaying, scoped, progress };
 }

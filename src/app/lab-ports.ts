@@ -13,10 +13,13 @@ import type { LabReport } from '../lab/report';
 import type { LiquidWorld } from '../liquid/world';
 import type { LabView } from '../view/lab-view';
 import type { Hud } from './hud';
+import type { ModelHost } from './model-host/model-host';
 
 /** What access (keyboard, bench list, live region, preferences, sound) reads and drives of the running lab. */
 export interface LabPorts {
   readonly model: LabModel;
+  /** where the model runs: its drops are heard from there */
+  readonly host: Pick<ModelHost, 'onDrop'>;
   readonly world: LiquidWorld;
   readonly i18n: I18n;
   readonly view: LabView;

@@ -10,7 +10,7 @@
 
 import { hexToLinear, SOLIDS, SYSTEM } from '../chem/index';
 import type { I18n } from '../i18n/index';
-import { type BenchLayout, benchModel, PARTICLE_CAPACITY, ROD_REST } from '../lab/bench-layout';
+import { type BenchLayout, PARTICLE_CAPACITY, ROD_REST } from '../lab/bench-layout';
 import { primaryDensities } from '../lab/lab-builder';
 import type { LabModel } from '../lab/lab-model';
 import { BENCH, type Label, LAB_OFFSET, ROD, SINK, TOWEL, WASH_BOTTLE } from '../lab/layout';
@@ -36,6 +36,7 @@ import { FrameStats } from './frame-stats';
 import { Hud } from './hud';
 import type { AccessPart, LabPorts } from './lab-ports';
 import { ConfirmDialog } from './persist/confirm-dialog';
+import type { ModelHost } from './model-host/model-host';
 
 export class Lab implements LabPorts {
   readonly model: LabModel;
@@ -72,9 +73,11 @@ export class Lab implements LabPorts {
     readonly i18n: I18n,
     /** the learner's preferences the view (quality) and the VR rig (seated mode, bench height) follow */
     prefs: QualitySource & ComfortSource,
+    /** where the model runs: here, or on a worker with a replica here (src/app/model-host) */
+    readonly host: ModelHost,
     opts: { particles?: 'points' | 'instanced' } = {},
   ) {
-    this.model = benchModel(layout);
+    this.model = host.model;
     this.od = primaryDensities(this.model.primaries);
     this.view = new LabView({ canvasParent: root, labOffset: LAB_OFFSET, particleCapacity: PARTICLE_CAPACITY, particleRenderer: opts.particles, quality: prefs });
     this.view.particles.setPrimaryDensities(this.od, COLOUR_CHANNELS);
@@ -106,6 +109,8 @@ export class Lab implements LabPorts {
         t: i18n.t,
       },
       { model: this.model, t: i18n.t, nameOf: (id) => this.nameOf(id) },
+      undefined,
+      host.mirror?.displays ?? null,
     );
     this.syncProps();
     // a bench with a burette is looked at higher up, so its scale is in view; with a
@@ -173,19 +178,22 @@ export class Lab implements LabPorts {
       const s = SOLIDS.find((x) => x.id === id);
       if (s) solidRGB.set(hexToLinear(s.colour), 3 * i);
     });
-    for (const c of this.world.containers) {
-      v.addContainer(c, this.model.chemistry.container(c.id), solidRGB);
+    // a replica's glasses are drawn from the displays and colour cells the worker sends
+    const mirror = this.host.mirror;
+    this.world.containers.forEach((c, i) => {
+      if (mirror) v.addContainer(Object.create(c, { mixing: { value: mirror.mixing[i] } }), mirror.displays.containers[i], solidRGB);
+      else v.addContainer(c, this.model.chemistry.container(c.id), solidRGB);
       const spec = this.layout.containers.find((s) => s.id === c.id)!;
       this.names.set(c.id, spec.name);
       this.grabbables.add({ id: c.id, name: this.text(spec.name), kind: 'container', position: c.position.clone(), orientation: c.orientation.clone(), grabHeight: c.shape.profile.height * 0.6 });
-    }
+    });
     // the liquid on the outside of the glass and on the bench
     this.world.containers.forEach((c, i) => {
       v.addFilm(c.id, this.world.wet.films[i]);
       const inner = this.world.wet.innerFilms[i];
       if (inner) v.addFilm(c.id, inner.film, 'inner');
     });
-    v.attachPuddle(this.world.wet.puddle, this.model.chemistry.puddle);
+    v.attachPuddle(this.world.wet.puddle, mirror?.puddle ?? this.model.chemistry.puddle);
   }
 
   /** The props on every bench: the rod, the dropper bottles, the wash bottle, the towel. */
@@ -333,7 +341,8 @@ export class Lab implements LabPorts {
     else this.desktop.update(Math.min(dt, MAX_FRAME_DT));
     this.access?.frame(Math.min(dt, MAX_FRAME_DT), dt);
     const a0 = performance.now();
-    this.stats.steps.push(this.model.advance(dt, this.timeScale));
+    this.stats.steps.push(this.host.advance(dt, this.timeScale));
+    if (this.host.thread === 'worker') this.stats.model.push(this.host.modelMs);
     this.grabbables.syncFrom();
     const a1 = performance.now();
     this.syncProps();
@@ -360,10 +369,19 @@ export class Lab implements LabPorts {
     else if (g.kind === 'container') {
       const c = this.world.container(g.id);
       const volume = (c.volume * 1e6).toFixed(1);
-      const sp = this.model.chemistry.container(g.id).speciation;
-      const pH = c.volume > EMPTY_GLASS_M3 && sp.converged && Number.isFinite(sp.pH) ? sp.pH.toFixed(2) : null;
-      // the liquid's temperature beside its pH (src/lab/heat.ts)
-      const T = this.model.chemistry.container(g.id).heat?.temperature_C;
+      let pHValue: number | null;
+      let T: number | undefined;
+      if (this.host.mirror) {
+        // the model is on its worker: its latest report (the replica's chemistry never steps)
+        const r = this.host.report().containers[g.id];
+        pHValue = r?.pH ?? null;
+        T = r?.temperature_C ?? undefined;
+      } else {
+        const cc = this.model.chemistry.container(g.id);
+        pHValue = cc.speciation.converged ? cc.speciation.pH : null;
+        T = cc.heat?.temperature_C; // the liquid's temperature beside its pH (src/lab/heat.ts)
+      }
+      const pH = c.volume > EMPTY_GLASS_M3 && pHValue !== null && Number.isFinite(pHValue) ? pHValue.toFixed(2) : null;
       this.hud.setInfo(pH ? (T !== undefined ? t('app.volumePHT', { name: g.name, volume, pH, T: T.toFixed(1) }) : t('app.volumePH', { name: g.name, volume, pH })) : t('app.volume', { name: g.name, volume }));
     } else this.hud.setInfo(g.name);
     if (this.hud.frameTimeVisible && this.stats.frames % 15 === 0) {

@@ -57,7 +57,18 @@ async function boot(): Promise<void> {
   const save = !params.noAutosave && !params.fuzz;
   const seed = link?.seed ?? learner.seed ?? (await browserLearnerId(kv));
   const root = document.getElementById('app')!;
-  const { lab, access, session, ui, replaying, scoped, progress } = await createLabApp(root, { particles: params.particles, search: location.search, seed, showSeed: !link, link, kv, save });
+  let restarted = (): void => undefined;
+  const { lab, access, session, ui, replaying, scoped, progress } = await createLabApp(root, {
+    particles: params.particles,
+    search: location.search,
+    seed,
+    showSeed: !link,
+    link,
+    kv,
+    save,
+    inThread: params.fuzz || params.ea,
+    onModelRestart: () => restarted(),
+  });
   lab.frameClock_Hz = params.frameClock;
   if (params.fuzz || params.ea) {
     const { installHardening } = await import('./fuzz/index');
@@ -76,6 +87,7 @@ async function boot(): Promise<void> {
     notices.set(slot, key ? lab.i18n.t(key, values) : null);
   };
   for (const [s, k, v] of pending.splice(0)) notify(s, k, v);
+  restarted = () => notices.set('model', lab.i18n.t('faults.modelRestarted'));
   if (lmsError) notices.set('lms', lab.i18n.t('lms.launchError', { message: lmsError }));
   else if (link?.readOnly) notices.set('lms-mode', lab.i18n.t('lms.readOnly'));
   if (progress?.restored) notices.set('progress', lab.i18n.t('lesson.restored'));

@@ -21,6 +21,7 @@ import type { Lab } from './lab';
 import type { LessonUI } from './lesson-ui';
 import type { AutosaveStatus, LabAutosave } from './persist/lab-autosave';
 import { clientPoint, worldPoint } from './object-points';
+import { WorkerHost } from './model-host/worker-host';
 
 export interface MeniscusHook {
   readonly ready: Promise<void>;
@@ -90,6 +91,12 @@ export interface MeniscusHook {
   language(): string;
   /** a script (?replay) is still driving the lab model */
   scripted(): boolean;
+  /** where the model runs: 'worker', or 'main' (?worker=off, the fuzzers) */
+  modelThread(): 'main' | 'worker';
+  /** makes the model's worker throw, as a crashed one would (the lab restarts it) */
+  crashModel(): void;
+  /** how often the model's worker was restarted */
+  modelRestarts(): number;
   readonly xrDevice?: unknown;
 }
 
@@ -158,7 +165,12 @@ function installHook({ lab, access, session, ui, xrDevice }: HookedApp): void {
     notebook: () => JSON.parse(JSON.stringify(session?.notebook.entries ?? [])),
     board: () => ui?.boardState() ?? null,
     language: () => lab.i18n.language,
-    scripted: () => lab.model.driving,
+    scripted: () => lab.host.driving,
+    modelThread: () => lab.host.thread,
+    crashModel: () => {
+      if (lab.host instanceof WorkerHost) lab.host.crash();
+    },
+    modelRestarts: () => (lab.host instanceof WorkerHost ? lab.host.restarts : 0),
     xrDevice: xrDevice ?? undefined,
   };
   Object.defineProperty(window, 'meniscus', { value: Object.freeze(hook), writable: false, configurable: false });

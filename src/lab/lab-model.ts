@@ -109,6 +109,9 @@ export class LabModel {
   private readonly clock: FixedStepClock;
   private readonly initial: LabSnapshot;
   private recorder: LabRecorder | null = null;
+  /** a replica's: where its accepted ops go (the model's thread), and whose reports it gives */
+  private forward: ((op: LabOp | KindOp) => void) | null = null;
+  private source: { report(): LabReport } | null = null;
   private driver: LabDriver | null = null;
   private readonly dropListeners: DropListener[] = [];
   private readonly stepListeners: (() => void)[] = [];
@@ -203,6 +206,7 @@ export class LabModel {
     if (!h) return false;
     const r = h(op);
     if (r === true) this.recorder?.input(op);
+    if (r !== false) this.forward?.(op);
     return r !== false;
   }
 
@@ -476,6 +480,13 @@ export class LabModel {
     return () => this.dropListeners.splice(this.dropListeners.indexOf(l) >>> 0, 1);
   }
 
+  /** Calls `l` with the report at every fixed step that is a multiple of `every` (a lesson session's samples). */
+  onSample(every: number, l: (r: LabReport) => void): () => void {
+    return this.onStep(() => {
+      if (this.world.steps % every === 0) l(this.report());
+    });
+  }
+
   onStep(l: () => void): () => void {
     this.stepListeners.push(l);
     return () => this.stepListeners.splice(this.stepListeners.indexOf(l) >>> 0, 1);
@@ -505,8 +516,19 @@ export class LabModel {
     return false;
   }
 
-  /** The typed report: liquid, vortex, colour mass and chemistry per container, totals, diagnostics, and each kind's sections. */
+  /**
+   * Makes this model the replica of one on another thread (src/app/model-host): every op it
+   * accepts is also handed to `forward` (the caller's to copy; a pose op's arrays are reused),
+   * and its report is the source's. null: a model of its own again.
+   */
+  replicaOf(source: { report(): LabReport; forward(op: LabOp | KindOp): void } | null): void {
+    this.source = source;
+    this.forward = source ? (op) => source.forward(op) : null;
+  }
+
+  /** The typed report: liquid, vortex, colour mass and chemistry per container, totals, diagnostics, and each kind's sections (a replica's: its source's latest). */
   report(): LabReport {
+    if (this.source) return this.source.report();
     const r = labReport(this.world, this.chemistry) as LabReport & Record<string, unknown>;
     for (const part of this.parts.values()) if (part.report) Object.assign(r, part.report());
     return r;

@@ -13,6 +13,6 @@ export { type PlayThroughOptions, type PlayThroughResult, playThrough } from './
 export { type CheckData, LANGS, type Lang, LessonFile, type LessonFileData, type LocalizedText, type QuestionData, type StepData, type UnknownData } from './schema';
 export { drawUnknown, drawUnknowns, hash32, mulberry32 } from './unknowns';
 export { autosave, clearProgress, IndexedDbKV, type KeyValueStore, MemoryKV, type Restored, restoreProgress } from './autosave';
-export { LessonSession, SAMPLE_EVERY_S } from './lesson-session';
+export { LessonSession, SAMPLE_EVERY_S, type SessionSource, sampleEvery } from './lesson-session';
 export { lessonLayout, lessonModel, lessonScript } from './lesson-bench';
 export { lessonJsonSchema } from './json-schema';

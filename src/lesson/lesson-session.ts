@@ -1,11 +1,14 @@
 // One learner doing one lesson (or exploring freely) on a running LabModel:
 // the one session class, the same headless (playThrough, `meniscus lesson`) and in the
 // browser (the app's panels and VR board subscribe to it). It owns the player, the notebook
-// and the tracker; it hears the model's drops, and every SAMPLE_EVERY_S of lab time — counted
-// in the model's fixed steps, so headless and browser sample at the same steps — it reads the
-// model's typed report, updates the event log and notebook, and checks the current step.
+// and the tracker; it hears the model's drops, and every SAMPLE_EVERY_S of lab time — at the
+// model's fixed steps that are multiples of sampleEvery(dt), so headless, in the browser and
+// with the model on a worker it samples at the same steps — it reads the model's typed report,
+// updates the event log and notebook, and checks the current step. In the browser the model may
+// run in a worker: the session hears it through a SessionSource (src/app/model-host), whose
+// reports were taken at those steps on the model's thread.
 
-import type { LabModel } from '../lab/lab-model';
+import type { DropListener } from '../lab/lab-model';
 import { LabTracker } from './lab-tracker';
 import { LessonPlayer, type PlayerOptions } from './lesson-player';
 import type { Lesson } from './load';
@@ -15,29 +18,39 @@ import type { LabReportLike } from './observation';
 /** how often the checks run, s of lab time */
 export const SAMPLE_EVERY_S = 0.25;
 
+/** What a session hears: the model's drops and its reports at the sampled steps (a LabModel, or the app's model host). */
+export interface SessionSource {
+  readonly dt: number;
+  onDrop(l: DropListener): () => void;
+  /** calls `l` with the report at every fixed step that is a multiple of `every` */
+  onSample(every: number, l: (r: LabReportLike) => void): () => void;
+  /** the report now (the latest, from another thread) */
+  report(): LabReportLike;
+}
+
+/** The fixed steps between two samples of a model stepping `dt` s: the model's steps that are multiples of it are sampled. */
+export function sampleEvery(dt: number): number {
+  return Math.max(1, Math.round(SAMPLE_EVERY_S / dt));
+}
+
 export class LessonSession {
   readonly notebook: Notebook;
   readonly tracker: LabTracker;
   /** null: free exploration (the notebook still logs) */
   readonly player: LessonPlayer | null;
-  private readonly every: number;
-  private k = 0;
   private readonly off: (() => void)[] = [];
 
   constructor(
-    readonly model: LabModel,
+    readonly model: SessionSource,
     readonly lesson: Lesson | null,
     opts: PlayerOptions & { player?: LessonPlayer } = {},
   ) {
     this.notebook = opts.notebook ?? new Notebook();
     this.player = opts.player ?? (lesson ? new LessonPlayer(lesson, { ...opts, notebook: this.notebook }) : null);
     this.tracker = new LabTracker({ notebook: this.notebook });
-    this.every = Math.max(1, Math.round(SAMPLE_EVERY_S / model.dt));
     this.off.push(
       model.onDrop((t, id, v) => this.tracker.drop(t, id, v)),
-      model.onStep(() => {
-        if (++this.k % this.every === 0) this.sample();
-      }),
+      model.onSample(sampleEvery(model.dt), (r) => this.sample(r)),
     );
     this.sample();
   }
@@ -56,7 +69,6 @@ export class LessonSession {
     this.tracker.reset();
     this.notebook.clear();
     this.player?.reset();
-    this.k = 0;
     this.sample();
   }
 

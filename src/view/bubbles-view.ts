@@ -11,6 +11,14 @@
 import { CatmullRomCurve3, CylinderGeometry, Group, InstancedMesh, Matrix4, Mesh, MeshBasicMaterial, MeshPhysicalMaterial, SphereGeometry, TubeGeometry, Vector3 } from 'three';
 import { BUBBLE_RISE_M_S } from '../lab/container-kinetics';
 import type { LabModel } from '../lab/lab-model';
+
+/** What the bubbles are drawn from, per glass (by its index in the world). */
+export interface GasView {
+  /** glass i's gas release; null where its liquid releases none */
+  kinetics(i: number): { readonly bubbleRate_mol_s: number; readonly tubeBubbleRate_mol_s: number; readonly surfaceLift_m: number } | null;
+  /** the glass a delivery tube from `from` goes into, or null */
+  tubeOf(from: string): string | null;
+}
 import { P_ATM, R_GAS } from '../chem/kinetics/gases';
 import { Vec3 } from '../liquid/math/vec3';
 
@@ -42,14 +50,18 @@ export class BubblesView {
   private readonly q0 = new Vec3();
   private readonly q1 = new Vec3();
 
-  constructor(private readonly model: LabModel) {
+  constructor(
+    private readonly model: LabModel,
+    /** the bubbles' rates and the tubes: the model's chemistry, or the displays of a model on another thread */
+    private readonly gas: GasView,
+  ) {
     const mat = new MeshBasicMaterial({ color: 0xffffff, transparent: true, opacity: 0.55, depthWrite: false });
     this.mesh = new InstancedMesh(new SphereGeometry(1, 8, 6), mat, BUBBLE_CAPACITY);
     this.mesh.count = 0;
     this.mesh.frustumCulled = false;
     this.mesh.renderOrder = 5;
     this.group.add(this.mesh);
-    const cs = model.chemistry.containers;
+    const cs = model.world.containers;
     this.owed = new Float64Array(cs.length);
     const frothMat = new MeshBasicMaterial({ color: 0xf4f7f8, transparent: true, opacity: 0, depthWrite: false });
     for (let i = 0; i < cs.length; i++) {
@@ -68,12 +80,13 @@ export class BubblesView {
 
   /** Each frame: start, move and burst the bubbles, lift the froth, draw the tubes. */
   sync(dt: number): void {
-    const cs = this.model.chemistry.containers;
+    const cs = this.model.world.containers;
+    const gas = this.gas;
     const d = Math.max(0, Math.min(dt, 0.1));
     // start new bubbles where gas is rising
     for (let i = 0; i < cs.length; i++) {
-      const k = cs[i].kinetics;
-      const c = cs[i].container;
+      const k = gas.kinetics(i);
+      const c = cs[i];
       if (!k || !(k.bubbleRate_mol_s > 0) || !(c.volume > 0)) {
         this.owed[i] = 0;
         continue;
@@ -103,7 +116,7 @@ export class BubblesView {
     // rise and burst at the surface
     let out = 0;
     for (let j = 0; j < this.n; j++) {
-      const c = cs[this.glass[j]].container;
+      const c = cs[this.glass[j]];
       const y = this.pos[3 * j + 1] + BUBBLE_RISE_M_S * d * (0.8 + 0.4 * (this.rad[j] / R_MAX));
       if (y >= c.level || !(c.volume > 0)) continue;
       this.glass[out] = this.glass[j];
@@ -115,7 +128,7 @@ export class BubblesView {
     }
     this.n = out;
     for (let j = 0; j < this.n; j++) {
-      const c = cs[this.glass[j]].container;
+      const c = cs[this.glass[j]];
       c.toWorld(this.l.set(this.pos[3 * j], this.pos[3 * j + 1], this.pos[3 * j + 2]), this.w);
       const s = this.rad[j];
       this.m.makeScale(s, s, s).setPosition(this.w.x, this.w.y, this.w.z);
@@ -125,8 +138,8 @@ export class BubblesView {
     this.mesh.instanceMatrix.needsUpdate = true;
     // the froth: the surface lifted by the hold-up
     for (let i = 0; i < cs.length; i++) {
-      const k = cs[i].kinetics;
-      const c = cs[i].container;
+      const k = gas.kinetics(i);
+      const c = cs[i];
       const f = this.froth[i];
       const lift = k ? k.surfaceLift_m : 0;
       f.visible = lift > 1e-5 && c.volume > 0 && c.up.y > 0.9;
@@ -144,10 +157,8 @@ export class BubblesView {
 
   /** The delivery tubes: a bent glass tube from the mouth of `from` down into `into`'s liquid. */
   private syncTubes(): void {
-    const chem = this.model.chemistry;
-    for (const cc of chem.containers) {
-      const from = cc.container;
-      const into = chem.tubeOf(from.id);
+    for (const from of this.model.world.containers) {
+      const into = this.gas.tubeOf(from.id);
       let mesh = this.tubes.get(from.id);
       if (!into) {
         if (mesh) mesh.visible = false;

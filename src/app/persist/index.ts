@@ -25,10 +25,10 @@ export interface PersistOptions {
   key?: string;
 }
 
-export async function installPersistence(lab: Pick<Lab, 'model' | 'restore' | 'onReset' | 'i18n'>, o: PersistOptions): Promise<LabAutosave | null> {
+export async function installPersistence(lab: Pick<Lab, 'model' | 'host' | 'restore' | 'onReset' | 'i18n'>, o: PersistOptions): Promise<LabAutosave | null> {
   const t = (k: string) => lab.i18n.t(k);
   const autosave = o.enabled
-    ? new LabAutosave(o.store ?? new IndexedDbKV(), { bench: lab.model.bench, snapshot: () => lab.model.snapshot(), restore: (snap) => lab.restore(snap) }, (kind, detail) => notice(o, t, kind, detail), o.key)
+    ? new LabAutosave(o.store ?? new IndexedDbKV(), { bench: lab.model.bench, snapshot: () => lab.host.snapshot(), restore: (snap) => lab.restore(snap) }, (kind, detail) => notice(o, t, kind, detail), o.key)
     : null;
   lab.onReset = () => void autosave?.save();
   if (!autosave) return null;

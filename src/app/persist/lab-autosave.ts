@@ -14,6 +14,7 @@ export const AUTOSAVE_EVERY_MS = 3000;
 export interface AutosaveTarget {
   /** the bench this lab was built for: a save from another bench is never restored */
   bench: string;
+  /** the lab now (from the model's worker: a promise) */
   snapshot(): unknown;
   /** throws (naming the field) when the snapshot does not fit */
   restore(snapshot: unknown): void;
@@ -91,7 +92,7 @@ export class LabAutosave {
     }
     this.saving = true;
     try {
-      await this.store.put(this.key, envelope(this.target.bench, this.target.snapshot()));
+      await this.store.put(this.key, envelope(this.target.bench, await this.target.snapshot()));
       this.status.saves++;
       if (this.status.failures) this.notify(null);
       this.status.failures = 0;

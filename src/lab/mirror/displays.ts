@@ -14,7 +14,12 @@ export class ContainerDisplay {
   turbidity = 0;
   readonly mean = new Float64Array(3);
   readonly sediment: { readonly suspended_mol: Float64Array; readonly settled_mol: Float64Array };
+  /** the gas the liquid releases as bubbles, and the share of it from a delivery tube's outlet, mol/s; the froth's lift, m */
   bubbleRate_mol_s = 0;
+  tubeBubbleRate_mol_s = 0;
+  surfaceLift_m = 0;
+  /** the liquid can release a gas at all */
+  gassy = false;
   /** the index of the glass its delivery tube goes into, −1: none */
   tubeInto = -1;
   /** the interior plane's rows holding liquid */
@@ -122,6 +127,20 @@ export class LabDisplays {
     this.containers = model.world.containers.map(() => new ContainerDisplay(S));
   }
 
+  /** glass i's bubbles (the view's GasView), null where its liquid releases no gas */
+  kinetics(i: number): ContainerDisplay | null {
+    const d = this.containers[i];
+    return d?.gassy ? d : null;
+  }
+
+  /** the glass a delivery tube from glass `from` goes into, or null */
+  tubeOf(from: string): string | null {
+    const cs = this.model.world.containers;
+    const i = cs.findIndex((c) => c.id === from);
+    const into = i < 0 ? -1 : this.containers[i].tubeInto;
+    return into >= 0 ? cs[into].id : null;
+  }
+
   /** From the model's chemistry and lattices now (the model's thread, before packing a frame). */
   fill(): void {
     const m = this.model;
@@ -133,7 +152,11 @@ export class LabDisplays {
       c.mixing.meanDisplayColour(d.mean);
       d.sediment.suspended_mol.set(cc.sediment.suspended_mol);
       d.sediment.settled_mol.set(cc.sediment.settled_mol);
-      d.bubbleRate_mol_s = cc.kinetics?.bubbleRate_mol_s ?? 0;
+      const k = cc.kinetics;
+      d.gassy = k !== null;
+      d.bubbleRate_mol_s = k?.bubbleRate_mol_s ?? 0;
+      d.tubeBubbleRate_mol_s = k?.tubeBubbleRate_mol_s ?? 0;
+      d.surfaceLift_m = k?.surfaceLift_m ?? 0;
       const into = m.chemistry.tubeOf(c.id);
       d.tubeInto = into === null ? -1 : (index.get(into) ?? -1);
       d.rows = c.mixing.plane.rows;

@@ -88,6 +88,9 @@ export function visitLab(w: LiquidWorld, d: LabDisplays, v: FieldVisitor): () =>
     v.array(c.sediment.suspended_mol);
     v.array(c.sediment.settled_mol);
     v.num(c, 'bubbleRate_mol_s');
+    v.num(c, 'tubeBubbleRate_mol_s');
+    v.num(c, 'surfaceLift_m');
+    v.flag(c, 'gassy');
     v.num(c, 'tubeInto');
     v.num(c, 'rows');
   }

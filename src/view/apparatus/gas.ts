@@ -6,9 +6,11 @@ import type { ApparatusView } from './kind';
 
 export const gasView: ApparatusView = {
   name: 'gas',
-  build({ model, scene }) {
+  build({ model, scene, displays }) {
     if (!model.chemistry.rates || model.chemistry.rates.gases.length === 0) return null;
-    const view = new BubblesView(model);
+    const chem = model.chemistry;
+    const gas = displays ?? { kinetics: (i: number) => chem.containers[i].kinetics, tubeOf: (id: string) => chem.tubeOf(id) };
+    const view = new BubblesView(model, gas);
     scene.addStatic(view.group);
     return { sync: (f) => view.sync(f.labDt) };
   },

@@ -6,6 +6,7 @@
 import type { Object3D } from 'three';
 import type { LabModel } from '../../lab/lab-model';
 import type { StopcockMesh, StopcockView } from '../instruments';
+import type { GasView } from '../bubbles-view';
 
 /** What a view part may add to the drawn lab (LabView fits it as it is). */
 export interface ApparatusScene {
@@ -22,6 +23,8 @@ export interface ApparatusScene {
 export interface ApparatusViewContext {
   readonly model: LabModel;
   readonly scene: ApparatusScene;
+  /** the chemistry's displays when `model` is the replica of a model on another thread (src/lab/mirror); null: read the model's own chemistry */
+  readonly displays: GasView | null;
 }
 
 /** What a frame tells the view parts. */

@@ -1,0 +1,73 @@
+// What the running lab asks of the model it draws, whichever thread the model runs on: this
+// frame's inputs applied and the model advanced, the latest report, the lesson session's samples
+// and drops, and a snapshot for the autosave. InThreadHost runs the LabModel here (?worker=off,
+// and wherever no worker can start); WorkerHost (worker-host.ts) runs it in a module worker and
+// keeps a replica here that the view, the input and the words read.
+
+import type { DropListener, LabModel } from '../../lab/lab-model';
+import type { LabSnapshot } from '../../lab/lab-snapshot';
+import type { ViewFrameReader } from '../../lab/mirror/view-frame';
+import type { LabReport } from '../../lab/report';
+
+export interface ModelHost {
+  /** the model the view, the input and the words read: the model itself, or the worker's replica */
+  readonly model: LabModel;
+  /** the chemistry's displays and colour cells the view draws from a replica (null: the model's own) */
+  readonly mirror: ViewFrameReader | null;
+  /** this frame's inputs (already applied to `model`) go to the model, which advances by the frame; returns the fixed steps the newest state took */
+  advance(dt: number, speed: number): number;
+  /** the latest report */
+  report(): LabReport;
+  /** calls `l` with the report at every fixed step that is a multiple of `every` */
+  onSample(every: number, l: (r: LabReport) => void): () => void;
+  onDrop(l: DropListener): () => void;
+  snapshot(): Promise<LabSnapshot>;
+  /** a script (the lesson's replay) still drives the model */
+  readonly driving: boolean;
+  /** the model's time for the newest frame, ms */
+  readonly modelMs: number;
+  /** where the model runs */
+  readonly thread: 'main' | 'worker';
+  /** the model's fixed step, s */
+  readonly dt: number;
+}
+
+/** The model on the main thread. */
+export class InThreadHost implements ModelHost {
+  readonly mirror = null;
+  readonly thread = 'main';
+  modelMs = 0;
+
+  constructor(readonly model: LabModel) {}
+
+  get dt(): number {
+    return this.model.dt;
+  }
+
+  advance(dt: number, speed: number): number {
+    const t0 = performance.now();
+    const n = this.model.advance(dt, speed);
+    this.modelMs = performance.now() - t0;
+    return n;
+  }
+
+  report(): LabReport {
+    return this.model.report();
+  }
+
+  onSample(every: number, l: (r: LabReport) => void): () => void {
+    return this.model.onSample(every, l);
+  }
+
+  onDrop(l: DropListener): () => void {
+    return this.model.onDrop(l);
+  }
+
+  snapshot(): Promise<LabSnapshot> {
+    return Promise.resolve(this.model.snapshot());
+  }
+
+  get driving(): boolean {
+    return this.model.driving;
+  }
+}

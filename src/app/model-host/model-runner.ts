@@ -1,0 +1,65 @@
+// The model's side of the thread boundary: builds the named bench, applies each frame's inputs,
+// advances the LabModel by the frame and writes the frame's view state, the sampled reports and
+// the drops (protocol.ts). It runs in the module worker (model-worker.ts) and, in-process, in the
+// unit tests. Everything the model does — its clock, its inputs, the lesson's script driver, the
+// chemistry's solves, the samples — happens here, on the model's own schedule.
+
+import { benchModel, freeBench } from '../../lab/bench-layout';
+import type { LabModel } from '../../lab/lab-model';
+import { ViewFrameWriter, frameBuffers } from '../../lab/mirror/view-frame';
+import type { LabReport } from '../../lab/report';
+import { lessonLayout, lessonScript } from '../../lesson/index';
+import { findLesson } from '../lessons';
+import type { BenchName, FromWorker, ToWorker } from './protocol';
+
+/** The bench a name stands for (a lesson that is not shipped is refused). */
+export function benchOf(name: BenchName): LabModel {
+  if (name.lesson === null) return benchModel(freeBench());
+  const lesson = findLesson(name.lesson);
+  if (!lesson) throw new Error(`no shipped lesson ${JSON.stringify(name.lesson)}`);
+  return benchModel(lessonLayout(lesson, name.unknowns));
+}
+
+export class ModelRunner {
+  private model: LabModel | null = null;
+  private writer: ViewFrameWriter | null = null;
+  private everyFrame = false;
+  private readonly samples: LabReport[] = [];
+  private readonly drops: [number, string, number][] = [];
+
+  constructor(private readonly post: (m: FromWorker, transfer: Transferable[]) => void) {}
+
+  handle(msg: ToWorker): void {
+    if (msg.type === 'init') return this.init(msg);
+    if (msg.type === 'crash') throw new Error('model worker: crashed on request');
+    const m = this.model;
+    if (!m) throw new Error('model worker: a message before init');
+    if (msg.type === 'snapshot') return this.post({ type: 'snapshot', id: msg.id, snapshot: m.snapshot() }, []);
+    const t0 = performance.now();
+    for (const op of msg.ops) {
+      try {
+        m.apply(op);
+      } catch (e) {
+        this.post({ type: 'refused', seq: msg.seq, message: e instanceof Error ? e.message : String(e) }, []);
+      }
+    }
+    const steps = m.advance(msg.dt, msg.speed);
+    const frame = this.writer!.write(msg.dt, msg.reuse);
+    const report = this.everyFrame || this.samples.length ? m.report() : null;
+    const out: FromWorker = { type: 'frame', seq: msg.seq, steps, frame, report, samples: this.samples.splice(0), drops: this.drops.splice(0), driving: m.driving, model_ms: performance.now() - t0 };
+    this.post(out, frameBuffers(frame));
+  }
+
+  private init(msg: Extract<ToWorker, { type: 'init' }>): void {
+    const m = benchOf(msg.bench);
+    if (msg.snapshot) m.restore(msg.snapshot);
+    if (msg.drive && msg.bench.lesson) m.drive(lessonScript(findLesson(msg.bench.lesson)!, msg.bench.unknowns, m.dt));
+    this.model = m;
+    this.writer = new ViewFrameWriter(m);
+    this.everyFrame = msg.reportEveryFrame;
+    m.onDrop((t, id, mL) => this.drops.push([t, id, mL]));
+    const every = msg.sampleEvery;
+    if (every > 0) m.onSample(every, (r) => this.samples.push(r));
+    this.post({ type: 'ready', report: m.report(), steps: m.steps }, []);
+  }
+}

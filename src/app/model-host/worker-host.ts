@@ -1,0 +1,303 @@
+// The lab model in a module worker, seen from the main thread. The main thread keeps a replica
+// of the bench (the same LabModel, never stepped): the input layer applies its ops to it as
+// before, so a held glass is drawn where the hand is at once, and each accepted op is copied
+// into this frame's batch. advance() sends the batch with the frame's wall time; the worker
+// applies it, advances and answers with the frame's view state, which is written into the
+// replica (the poses of objects moved since are put back where the hand has them). The newest
+// state is drawn: the liquid may be a frame behind. When the worker is more than two frames
+// behind, the frames wait and merge into one batch. A worker that dies (an error, or no answer
+// for WATCHDOG_MS: a tab restored after memory pressure) is restarted from the last snapshot it
+// gave (one every SNAPSHOT_EVERY_MS) with every batch sent since, so no input is lost; the
+// learner is told. Units: s, ms.
+
+import type { DropListener, KindOp, LabModel, LabOp } from '../../lab/lab-model';
+import type { LabSnapshot } from '../../lab/lab-snapshot';
+import { ViewFrameReader } from '../../lab/mirror/view-frame';
+import type { LabReport } from '../../lab/report';
+import type { ModelHost } from './model-host';
+import type { BenchName, FromWorker, ToWorker } from './protocol';
+
+/** What the host talks to: a Worker, or an in-process stand-in in the unit tests. */
+export interface WorkerPort {
+  postMessage(m: ToWorker, transfer?: Transferable[]): void;
+  onmessage: ((e: { data: FromWorker }) => void) | null;
+  onerror: ((e: { message?: string }) => void) | null;
+  terminate(): void;
+}
+
+export interface WorkerHostOptions {
+  bench: BenchName;
+  /** drive the bench with its lesson's script (?replay) */
+  drive: boolean;
+  /** a report with every frame (the test harness) */
+  reportEveryFrame: boolean;
+  /** samples every this many fixed steps (the lesson session's) */
+  sampleEvery: number;
+  /** told when a dead worker was restarted */
+  onRestart?: (why: string) => void;
+}
+
+interface Batch {
+  seq: number;
+  dt: number;
+  speed: number;
+  ops: (LabOp | KindOp)[];
+}
+
+/** frames in flight before the next ones wait and merge */
+const MAX_IN_FLIGHT = 2;
+/** a worker that has not answered a frame for this long is taken for dead, ms */
+const WATCHDOG_MS = 8000;
+/** how often the worker is asked for a snapshot to restart from, ms */
+const SNAPSHOT_EVERY_MS = 3000;
+
+export class WorkerHost implements ModelHost {
+  readonly thread = 'worker';
+  readonly mirror: ViewFrameReader;
+  modelMs = 0;
+  driving: boolean;
+  private port: WorkerPort;
+  private latest: LabReport;
+  /** a reset or restore was applied here: the replica's own report is the fresh one until the worker's next frame */
+  private localReport = false;
+  private ops: (LabOp | KindOp)[] = [];
+  private held: Batch | null = null;
+  private seq = 0;
+  /** the newest batch the worker answered */
+  private acked = 0;
+  /** the newest batch answered before a restart: its samples and drops were delivered */
+  private delivered = 0;
+  private sentAt = new Map<number, number>();
+  /** batches sent after the snapshot we would restart from */
+  private log: Batch[] = [];
+  private restartFrom: { seq: number; snapshot: LabSnapshot } | null = null;
+  private snapshotAskedAt = 0;
+  private snapshotId = 0;
+  private readonly snapshots = new Map<number, { seq: number; resolve: (s: LabSnapshot) => void }>();
+  private lastSteps = 0;
+  private reuse: Float64Array | null = null;
+  private muted = false;
+  /** ids posed by ops not yet answered, with the batch that carried them */
+  private readonly posed = new Map<string, { seq: number; position: number[]; orientation: number[] }>();
+  private readonly sampleListeners: ((r: LabReport) => void)[] = [];
+  private readonly dropListeners: DropListener[] = [];
+  restarts = 0;
+  private restarting = false;
+  private readonly source = { report: () => this.report(), forward: (op: LabOp | KindOp) => this.queue(op) };
+
+  private constructor(
+    readonly model: LabModel,
+    private readonly spawn: () => WorkerPort,
+    private readonly opts: WorkerHostOptions,
+    ready: { port: WorkerPort; report: LabReport },
+  ) {
+    this.port = ready.port;
+    this.latest = ready.report;
+    this.driving = opts.drive;
+    this.mirror = new ViewFrameReader(model);
+    this.listen(this.port);
+    model.replicaOf(this.source);
+  }
+
+  /** Starts the worker on the bench `replica` was built as; resolves once it is ready. */
+  static async start(replica: LabModel, spawn: () => WorkerPort, opts: WorkerHostOptions): Promise<WorkerHost> {
+    const ready = await WorkerHost.boot(spawn, opts, null);
+    return new WorkerHost(replica, spawn, opts, ready);
+  }
+
+  private static boot(spawn: () => WorkerPort, opts: WorkerHostOptions, snapshot: LabSnapshot | null, drive = opts.drive): Promise<{ port: WorkerPort; report: LabReport }> {
+    return new Promise((resolve, reject) => {
+      const port = spawn();
+      const timer = setTimeout(() => reject(new Error('model worker: no answer to init')), WATCHDOG_MS);
+      port.onerror = (e) => {
+        clearTimeout(timer);
+        reject(new Error(`model worker: ${e.message ?? 'failed to start'}`));
+      };
+      port.onmessage = (e) => {
+        if (e.data.type !== 'ready') return;
+        clearTimeout(timer);
+        resolve({ port, report: e.data.report });
+      };
+      port.postMessage({ type: 'init', bench: opts.bench, snapshot, drive, reportEveryFrame: opts.reportEveryFrame, sampleEvery: opts.sampleEvery });
+    });
+  }
+
+  private listen(port: WorkerPort): void {
+    port.onmessage = (e) => this.receive(e.data);
+    port.onerror = (e) => void this.restart(e.message ?? 'error');
+  }
+
+  /** One op the replica accepted: into this frame's batch (copied: the caller reuses a pose op's arrays). */
+  private queue(op: LabOp | KindOp): void {
+    if (this.muted) return;
+    if (op.op === 'pose') {
+      const p = op as Extract<LabOp, { op: 'pose' }>;
+      const copy = { op: 'pose' as const, id: p.id, position: p.position.slice(0, 3), orientation: p.orientation.slice(0, 4) };
+      this.ops.push(copy);
+      this.posed.set(p.id, { seq: this.seq + 1, position: copy.position, orientation: copy.orientation });
+      return;
+    }
+    if (op.op === 'reset' || op.op === 'restore') this.localReport = true;
+    this.ops.push(structuredClone(op));
+  }
+
+  advance(dt: number, speed: number): number {
+    const ops = this.ops;
+    this.ops = [];
+    if (this.held) {
+      this.held.dt += dt;
+      this.held.speed = speed;
+      this.held.ops.push(...ops);
+    } else this.held = { seq: ++this.seq, dt, speed, ops };
+    this.flush();
+    this.watch();
+    return this.lastSteps;
+  }
+
+  private flush(): void {
+    const b = this.held;
+    if (!b || this.restarting || this.sentAt.size >= MAX_IN_FLIGHT) return;
+    this.held = null;
+    for (const p of this.posed.values()) if (p.seq > b.seq) p.seq = b.seq; // merged batches carry them
+    this.send(b);
+    const now = performance.now();
+    if (now - this.snapshotAskedAt > SNAPSHOT_EVERY_MS) {
+      this.snapshotAskedAt = now;
+      void this.snapshotAt().then((s) => this.keepForRestart(s.seq, s.snapshot));
+    }
+  }
+
+  private send(b: Batch): void {
+    this.log.push(b);
+    this.sentAt.set(b.seq, performance.now());
+    const reuse = this.reuse;
+    this.reuse = null;
+    this.port.postMessage({ type: 'frame', seq: b.seq, dt: b.dt, speed: b.speed, ops: b.ops, reuse }, reuse ? [reuse.buffer as ArrayBuffer] : []);
+  }
+
+  private watch(): void {
+    const oldest = Math.min(...this.sentAt.values());
+    if (performance.now() - oldest > WATCHDOG_MS) void this.restart('no answer');
+  }
+
+  private receive(m: FromWorker): void {
+    if (m.type === 'snapshot') {
+      const s = this.snapshots.get(m.id);
+      this.snapshots.delete(m.id);
+      s?.resolve(m.snapshot);
+      return;
+    }
+    if (m.type === 'refused') {
+      console.warn(`model worker refused an input: ${m.message}`);
+      return;
+    }
+    if (m.type !== 'frame') return;
+    this.sentAt.delete(m.seq);
+    this.acked = m.seq;
+    this.lastSteps = m.steps;
+    this.modelMs = m.model_ms;
+    this.driving = m.driving;
+    this.muted = true;
+    try {
+      this.mirror.apply(m.frame);
+      // what the hands moved since this frame's batch stays where the hands have it
+      for (const [id, p] of this.posed) {
+        if (p.seq <= m.seq) this.posed.delete(id);
+        else this.model.apply({ op: 'pose', id, position: p.position, orientation: p.orientation });
+      }
+    } finally {
+      this.muted = false;
+    }
+    this.reuse = m.frame.fields;
+    if (m.report) {
+      this.latest = m.report;
+      this.localReport = false;
+    }
+    if (m.seq > this.delivered) {
+      this.delivered = m.seq;
+      for (const d of m.drops) for (const l of this.dropListeners) l(d[0], d[1], d[2]);
+      for (const r of m.samples) for (const l of this.sampleListeners) l(r);
+    }
+    this.flush();
+  }
+
+  get dt(): number {
+    return this.model.dt;
+  }
+
+  report(): LabReport {
+    if (this.localReport) {
+      // the replica was just reset or restored here, and its chemistry solved: its own report is current
+      this.model.replicaOf(null);
+      try {
+        return this.model.report();
+      } finally {
+        this.model.replicaOf(this.source);
+      }
+    }
+    return this.latest;
+  }
+
+  onSample(_every: number, l: (r: LabReport) => void): () => void {
+    this.sampleListeners.push(l);
+    return () => this.sampleListeners.splice(this.sampleListeners.indexOf(l) >>> 0, 1);
+  }
+
+  onDrop(l: DropListener): () => void {
+    this.dropListeners.push(l);
+    return () => this.dropListeners.splice(this.dropListeners.indexOf(l) >>> 0, 1);
+  }
+
+  async snapshot(): Promise<LabSnapshot> {
+    return (await this.snapshotAt()).snapshot;
+  }
+
+  /** A snapshot after every batch sent so far (this frame's ops not yet sent are not in it). */
+  private snapshotAt(): Promise<{ seq: number; snapshot: LabSnapshot }> {
+    const id = ++this.snapshotId;
+    const seq = this.seq - (this.held ? 1 : 0);
+    return new Promise((resolve) => {
+      this.snapshots.set(id, { seq, resolve: (snapshot) => resolve({ seq, snapshot }) });
+      this.port.postMessage({ type: 'snapshot', id });
+    });
+  }
+
+  private keepForRestart(seq: number, snapshot: LabSnapshot): void {
+    if (this.restartFrom && this.restartFrom.seq >= seq) return;
+    this.restartFrom = { seq, snapshot };
+    this.log = this.log.filter((b) => b.seq > seq);
+  }
+
+  /** testing only: makes the worker throw, as a crashed one would */
+  crash(): void {
+    this.port.postMessage({ type: 'crash' });
+  }
+
+
+  /** A new worker from the last snapshot, with every batch sent since played again. */
+  private async restart(why: string): Promise<void> {
+    if (this.restarting) return;
+    this.restarting = true;
+    try {
+      this.port.onmessage = null;
+      this.port.onerror = null;
+      this.port.terminate();
+      this.restarts++;
+      const from = this.restartFrom;
+      const replay = this.log.slice();
+      for (const s of this.snapshots.values()) s.resolve(this.model.snapshot()); // a pending save gets the replica's state
+      this.snapshots.clear();
+      this.sentAt.clear();
+      this.reuse = null;
+      // a script driving from the start would drive again from the start: a restarted replay is the learner's
+      const ready = await WorkerHost.boot(this.spawn, this.opts, from?.snapshot ?? null, this.opts.drive && !from);
+      this.port = ready.port;
+      this.listen(this.port);
+      this.log = [];
+      for (const b of replay) this.send(b);
+      this.opts.onRestart?.(why);
+    } finally {
+      this.restarting = false;
+    }
+  }
+}
