@@ -8,8 +8,11 @@
 // page's CPU throttled N× (CDP Emulation.setCPUThrottlingRate, default 3: a standalone headset's
 // CPU is about 3× slower than a desktop core), reporting per frame main_js_ms (everything the
 // page's main thread does for a frame: input, the model's steps while they run in the page,
-// view sync, HUD, access) and model_ms (the model's steps alone). CDP's throttle slows the page's
-// main thread; a dedicated worker's thread is a separate target it does not reach.
+// view sync, HUD, access, the worker's messages) and model_ms (the model's own time per frame: on
+// its worker, or its steps while it runs in the page). CDP's throttle slows the page's main
+// thread; a dedicated worker's thread is a separate target it does not reach, so the throttled
+// run also opens the lab with ?modelslow=N: the worker busy-waits after each frame until the
+// frame's work has taken N times as long, as a core N times slower would.
 // Each run is made at each quality level (the preference is set before the load) and
 // adds: quality, draw_calls and triangles (renderer.info, the most seen during the pour), and
 // stream_js_ms_median (the stream's own JS per frame, StreamMesh.sync, with
@@ -93,11 +96,12 @@ async function run(kind, quality) {
     await page.waitForTimeout(1000);
     await pourAndStir(page);
     const at90 = await page.evaluate(() => window.meniscus.stats());
+    const modelThread = await page.evaluate(() => window.meniscus.modelThread());
     const rep90 = await page.evaluate(() => window.meniscus.report());
     // the same again with the page's CPU throttled (the throttle holds across navigations)
     const cdp = await page.context().newCDPSession(page);
     await cdp.send('Emulation.setCPUThrottlingRate', { rate: throttle });
-    await page.goto(`${url}?autosave=off&frameclock=90`);
+    await page.goto(`${url}?autosave=off&frameclock=90&modelslow=${throttle}`);
     await page.waitForFunction(() => window.meniscus !== undefined);
     await page.evaluate(() => window.meniscus.ready);
     await page.waitForTimeout(1000);
@@ -140,7 +144,7 @@ async function run(kind, quality) {
       app_js_ms_at_90hz_median: +at90.view_ms_median.toFixed(2),
       world_step_ms_at_90hz_median: +rep90.diagnostics.step_ms_median.toFixed(2),
       // per 90 Hz frame: the page's main thread and the model's share, unthrottled and throttled
-      model_thread: 'main',
+      model_thread: modelThread,
       main_js_ms_median: +at90.js_ms_median.toFixed(2),
       main_js_ms_p95: +at90.js_ms_p95.toFixed(2),
       model_ms_median: +at90.model_ms_median.toFixed(2),

@@ -71,7 +71,7 @@ async function phase(mode, ms) {
   // one evaluate, so the status, the log and the report are of the same step: the lab keeps
   // stepping between two evaluates, and a step count printed from an earlier one disagrees with
   // the log's (71 925 printed for a log of 71 934 steps)
-  const seen = await page.evaluate(() => ({ status: window.meniscusDebug.status(), log: window.meniscusDebug.log(), report: window.meniscus.report() }));
+  const seen = await page.evaluate(async () => ({ ...(await window.meniscusDebug.capture()), thread: window.meniscus.modelThread() }));
   status = seen.status;
   const { log, report } = seen;
   const file = join(artifacts, `fuzz-${seed}-${mode}.json`);
@@ -79,7 +79,7 @@ async function phase(mode, ms) {
   await page.close();
   const t = report.totals;
   console.log(
-    `  ${mode}: ${((Date.now() - t0) / 60_000).toFixed(1)} min, ${status.events} events, ${status.frames} steps (${report.time_s.toFixed(1)} s simulated), ${status.checks} checks (${status.gpuChecks} of GPU buffers); ` +
+    `  ${mode} (the model on the ${seen.thread === 'worker' ? 'worker' : "page's"} thread): ${((Date.now() - t0) / 60_000).toFixed(1)} min, ${status.events} events, ${status.frames} steps (${report.time_s.toFixed(1)} s simulated), ${status.checks} checks (${status.gpuChecks} of GPU buffers); ` +
       `${t.in_containers_mL.toFixed(2)} mL in glass, ${t.spilled_mL.toFixed(2)} spilled, ${(t.drained_mL ?? 0).toFixed(2)} drained, drift ${t.drift_mL.toExponential(1)} mL; log ${file}`,
   );
   if (status.failure || errors.length) {

@@ -98,7 +98,7 @@ async function sample(phase) {
   await cdp.send('HeapProfiler.collectGarbage');
   const heap = await cdp.send('Runtime.getHeapUsage');
   const dom = await cdp.send('Memory.getDOMCounters');
-  const app = await ev(() => ({ listeners: window.meniscusDebug.listeners().live, gpu: window.meniscusDebug.gpu(), particles: window.meniscus.particles(), t: window.meniscus.report().time_s, ea: window.meniscusDebug.status() }));
+  const app = await ev(async () => ({ listeners: window.meniscusDebug.listeners().live, gpu: window.meniscusDebug.gpu(), particles: window.meniscus.particles(), t: window.meniscus.report().time_s, ea: await window.meniscusDebug.status() }));
   return { at_min: +((Date.now() - t0) / 60_000).toFixed(2), phase, heap_MB: +(heap.usedSize / 1048576).toFixed(3), dom_nodes: dom.nodes, js_listeners: dom.jsEventListeners, app_listeners: app.listeners, geometries: app.gpu.geometries, textures: app.gpu.textures, programs: app.gpu.programs, particles: app.particles, model_s: +app.t.toFixed(1), ea_failure: app.ea.failure };
 }
 

@@ -80,6 +80,7 @@ export class Access implements AccessPart {
       nameOf: (id) => lab.nameOf(id),
       isGlass: (id) => lab.world.hasContainer(id),
       colourWords: (hex) => colourWords(hex, t),
+      settled: () => lab.host.settled(),
     });
     this.keyboard = new KeyboardInput(lab.grabbables, () => lab.openings(), sink, {
       drop: (id) => lab.model.drop(id),

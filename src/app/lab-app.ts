@@ -15,6 +15,7 @@
 import { createI18n, type I18n, type Language, pickLanguage } from '../i18n/index';
 import { benchModel, freeBench } from '../lab/bench-layout';
 import type { LabModel } from '../lab/lab-model';
+import type { RecordingOptions } from '../lab/checked-recording';
 import { LessonSession, lessonLayout, lessonScript, Notebook, sampleEvery } from '../lesson/index';
 import { InThreadHost, type ModelHost } from './model-host/model-host';
 import workerUrl from 'virtual:model-worker-url';
@@ -38,6 +39,8 @@ export interface LessonParams {
   speed: number;
   /** the model runs in a module worker (?worker=off: in the page's own thread) */
   worker: boolean;
+  /** ?modelslow=N (1–10): the model's worker takes N times as long (the browser bench's throttled run) */
+  modelSlow: number;
 }
 
 /** ?lesson, ?lang and ?replay, checked against fixed vocabularies (the lesson id against the shipped list, later). */
@@ -52,6 +55,7 @@ export function parseLessonParams(search: string): LessonParams {
     replay: Number.isFinite(replay) ? Math.max(0, Math.min(8, replay)) : 0,
     speed: Number.isFinite(speed) ? Math.max(1, Math.min(8, speed)) : 1,
     worker: q.get('worker') !== 'off',
+    modelSlow: Math.max(1, Math.min(10, Number(q.get('modelslow') ?? 1) || 1)),
   };
 }
 
@@ -93,8 +97,8 @@ export interface LabAppOptions {
   kv: KeyValueStore;
   /** save progress (off for ?autosave=off and the fuzzer) */
   save: boolean;
-  /** keep the model in the page's thread whatever the URL says (the fuzzers and ?ea check the world every step) */
-  inThread?: boolean;
+  /** record the run and check its invariants beside the model (?fuzz, ?ea) */
+  record?: RecordingOptions | null;
   /** told when the model's worker died and was restarted from its last snapshot */
   onModelRestart?: () => void;
 }
@@ -117,14 +121,14 @@ export interface LabApp {
  * thread (?worker=off, the fuzzers, or a worker that cannot start: the lab still runs, slower).
  */
 async function modelHost(model: LabModel, worker: boolean, o: WorkerHostOptions): Promise<ModelHost> {
-  if (!worker || typeof Worker === 'undefined') return new InThreadHost(model);
+  if (!worker || typeof Worker === 'undefined') return new InThreadHost(model, o.record);
   try {
     const spawn = () => new Worker(workerUrl, { type: 'module', name: 'meniscus-model' }) as unknown as WorkerPort;
     return await WorkerHost.start(model, spawn, o);
   } catch (e) {
     console.warn(`the model runs in the page's thread: ${e instanceof Error ? e.message : String(e)}`);
     model.replicaOf(null);
-    return new InThreadHost(model);
+    return new InThreadHost(model, o.record);
   }
 }
 
@@ -145,7 +149,8 @@ export async function createLabApp(root: HTMLElement, opts: LabAppOptions): Prom
   const prefs = preferences();
   const bench = { lesson: lesson && player ? lesson.id : null, unknowns: player?.unknowns ?? {} };
   const model = benchModel(layout);
-  const host = await modelHost(model, p.worker && !opts.inThread, { bench, drive: replaying, reportEveryFrame: navigator.webdriver === true, sampleEvery: sampleEvery(model.dt), onRestart: () => opts.onModelRestart?.() });
+  const host = await modelHost(model, p.worker, {
+    record: opts.record ?? null, bench, drive: replaying, reportEveryFrame: false, slow: p.modelSlow, sampleEvery: sampleEvery(model.dt), onRestart: () => opts.onModelRestart?.() });
   const lab = new Lab(root, layout, i18n, prefs, host, { particles: opts.particles });
   const access = new Access(lab, root, prefs);
   lab.attach(access);

@@ -19,7 +19,7 @@ import type { ModelHost } from './model-host/model-host';
 export interface LabPorts {
   readonly model: LabModel;
   /** where the model runs: its drops are heard from there */
-  readonly host: Pick<ModelHost, 'onDrop'>;
+  readonly host: Pick<ModelHost, 'onDrop' | 'settled'>;
   readonly world: LiquidWorld;
   readonly i18n: I18n;
   readonly view: LabView;

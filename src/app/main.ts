@@ -66,7 +66,8 @@ async function boot(): Promise<void> {
     link,
     kv,
     save,
-    inThread: params.fuzz || params.ea,
+    // the fuzzers' run is recorded and, under ?ea, checked every frame, beside the model
+    record: params.fuzz || params.ea ? { seed: params.fuzz ? params.seed : null, mode: !params.fuzz ? 'manual' : xrDevice ? 'xr' : 'desktop', keep: params.fuzz, ea: params.ea } : null,
     onModelRestart: () => restarted(),
   });
   lab.frameClock_Hz = params.frameClock;
@@ -80,7 +81,7 @@ async function boot(): Promise<void> {
       clientPoint: (id: string, dy?: number) => clientPoint(lab.grabbables, lab.view, id, dy),
       worldPoint: (id: string, dy?: number) => worldPoint(lab.grabbables, id, dy),
     };
-    installHardening(hardened, { ...params, xrDevice });
+    installHardening(hardened, lab.host, { ...params, xrDevice });
   }
   const notices = new Notices(root);
   notify = (slot, key, values) => {

@@ -133,7 +133,11 @@ export function installHooks(app: HookedApp): void {
 function installHook({ lab, access, session, ui, xrDevice }: HookedApp): void {
   const hook: MeniscusHook = {
     ready: lab.firstFrameDone,
-    report: () => lab.model.report(),
+    report: () => {
+      // a test reads reports when it likes: from its first read on, the worker sends one with every frame
+      if (lab.host instanceof WorkerHost) lab.host.reportEveryFrame();
+      return lab.model.report();
+    },
     stats: () => lab.stats.summary(),
     renderer: () => rendererName(lab),
     clientPoint: (id, dy = 0) => clientPoint(lab.grabbables, lab.view, String(id), Number(dy) || 0),

@@ -27,6 +27,8 @@ export interface InstrumentKeyActions {
   temperature(id: string): number | null;
   strip(id: string): { colour: string; chart_pH: number | null } | null;
   say(text: string, key?: string): void;
+  /** resolves once the model has taken the inputs given so far (read its readings then) */
+  settled(): Promise<void>;
   t(key: string, values?: Record<string, string | number>): string;
   nameOf(id: string): string;
   /** is `id` a glass (a container) */
@@ -69,7 +71,7 @@ export class InstrumentKeys {
     if (k === 'k') {
       const b = a.bufferOf(a.probeIn(meter!));
       if (b === null) a.say(t('a11y.notInBuffer'), 'hint');
-      else if (a.calibrate(meter!, b)) a.say(t('a11y.calibrated', { pH: b.toFixed(2), n: a.meterReading(meter!)?.calibrated ?? 1 }), 'instrument');
+      else if (a.calibrate(meter!, b)) void a.settled().then(() => a.say(t('a11y.calibrated', { pH: b.toFixed(2), n: a.meterReading(meter!)?.calibrated ?? 1 }), 'instrument'));
       else a.say(t('a11y.calibrateRefused', { pH: b.toFixed(2) }), 'hint');
       return true;
     }
@@ -91,8 +93,10 @@ export class InstrumentKeys {
       a.say(t('a11y.stripRefused', { target: a.nameOf(glass) }), 'hint');
       return true;
     }
-    const s = a.strip(strips!);
-    a.say(t('a11y.stripDipped', { target: a.nameOf(glass), colour: s?.colour ?? '', pH: s?.chart_pH ?? '?' }), 'instrument');
+    void a.settled().then(() => {
+      const s = a.strip(strips!);
+      a.say(t('a11y.stripDipped', { target: a.nameOf(glass), colour: s?.colour ?? '', pH: s?.chart_pH ?? '?' }), 'instrument');
+    });
     return true;
   }
 

@@ -135,7 +135,7 @@ describe('the kinds of apparatus through the view, input and description registr
     xr.setOpen('burette', 0.4);
     expect(model.burettes.get('burette')!.open).toBe(0.4);
     expect(parts.state('burette', null)).toEqual(['stopcock 40 % open']);
-    const keys = parts.keys({ say: () => undefined, t, nameOf: (id) => id, isGlass: (id) => model.world.hasContainer(id), colourWords: () => '' });
+    const keys = parts.keys({ say: () => undefined, t, nameOf: (id) => id, isGlass: (id) => model.world.hasContainer(id), colourWords: () => '', settled: () => Promise.resolve() });
     keys.keyboard.setStopcock?.('burette', 0);
     expect(keys.keyboard.stopcockOf?.('burette')).toEqual({ open: 0, drops: 0 });
     expect(parts.state('burette', null)).toEqual(['stopcock closed']);

@@ -45,6 +45,8 @@ function bench() {
     temperature: (id) => model.report().instruments.thermometers[id].temperature_C,
     strip: (id) => ({ colour: model.report().instruments.ph_strips[id].color, chart_pH: model.report().instruments.ph_strips[id].chart_pH }),
     say: (text) => said.push(text),
+    // the model is in this thread and has taken each input at once: what waits for it runs now
+    settled: () => ({ then: (f: () => void) => f() }) as unknown as Promise<void>,
     t: (key, v) => `${key}${v ? JSON.stringify(v) : ''}`,
     nameOf: (id) => id,
     isGlass: (id) => model.world.hasContainer(id),

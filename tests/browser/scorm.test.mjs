@@ -58,6 +58,9 @@ async function openSco(page, cmi, src) {
   assert(frame, 'the SCO opened in the iframe');
   await frame.waitForFunction(() => window.meniscus !== undefined, null, { timeout: 30_000 });
   await frame.evaluate(() => window.meniscus.ready);
+  // inside the LMS's iframe, from the package's files, the model still runs on its worker
+  const thread = await frame.evaluate(() => window.meniscus.modelThread());
+  assert(thread === 'worker', `the model runs on its worker inside the LMS's iframe (${thread})`);
   return frame;
 }
 

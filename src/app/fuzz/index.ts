@@ -1,15 +1,17 @@
-// ?fuzz and ?ea (after PhET's `?fuzz&ea`): wires the action recorder, the invariant
-// checks and the seeded fuzzers onto a running lab, and installs `window.meniscusDebug`, a
-// frozen read-only hook for the fuzz and soak scripts: status(), log(), listeners(), gpu().
+// ?fuzz and ?ea (after PhET's `?fuzz&ea`): wires the seeded fuzzers onto a running lab, scans
+// its GPU buffers, and installs `window.meniscusDebug`, a frozen read-only hook for the fuzz and
+// soak scripts: status(), log(), capture(), listeners(), gpu() (the first three are promises:
+// the action recorder and the world's invariant checks run beside the model, on its worker,
+// src/lab/checked-recording.ts).
 // A broken invariant is reported once with console.error, naming the seed; the full action log
 // is in meniscusDebug.log() (scripts/fuzz.mjs writes it to artifacts/) and replays headless:
 // `npx meniscus replay LOG.json`.
 
 import type { WebGLRenderer } from 'three';
 import type { Object3D } from 'three';
-import { type ActionLogData, ActionRecorder } from '../../lab/action-log';
-import { checkWorld } from '../../lab/assertions';
+import type { ActionLogData } from '../../lab/action-log';
 import type { LabModel } from '../../lab/lab-model';
+import type { ModelHost } from '../model-host/model-host';
 import { DesktopFuzzer } from './desktop-fuzzer';
 import { checkGpuBuffers } from './gpu-buffers';
 import { listenerCount } from './listener-count';
@@ -33,8 +35,8 @@ export interface HardeningOptions {
   xrDevice: unknown;
 }
 
-/** GPU buffers are scanned every this many frames under ?ea */
-const GPU_EVERY = 10;
+/** how often the GPU buffers are scanned under ?ea, ms */
+const GPU_EVERY_MS = 150;
 
 export interface DebugStatus {
   seed: number;
@@ -51,8 +53,9 @@ export interface DebugStatus {
 declare global {
   interface Window {
     meniscusDebug?: {
-      status(): DebugStatus;
-      log(): ActionLogData;
+      status(): Promise<DebugStatus>;
+      log(): Promise<ActionLogData>;
+      capture(): Promise<{ status: DebugStatus; log: ActionLogData; report: unknown }>;
       listeners(): ReturnType<typeof listenerCount>;
       gpu(): { geometries: number; textures: number; programs: number };
       stopFuzz(): void;
@@ -60,38 +63,45 @@ declare global {
   }
 }
 
-export function installHardening(lab: HardenedLab, o: HardeningOptions): void {
+export function installHardening(lab: HardenedLab, host: Pick<ModelHost, 'debug' | 'onFailure' | 'model'>, o: HardeningOptions): void {
   const mode: ActionLogData['mode'] = !o.fuzz ? 'manual' : o.xrDevice ? 'xr' : 'desktop';
-  let checks = 0;
   let gpuChecks = 0;
+  let gpuFailure: ActionLogData['failure'] | null = null;
   let fuzzer: { tick(): void; stop(): void; events: number } | null = null;
   let timer: ReturnType<typeof setInterval> | undefined;
   const stopFuzz = () => {
     clearInterval(timer);
     fuzzer?.stop();
   };
-  const fail = (frame: number, invariant: string, message: string) => {
-    if (rec.failure) return;
-    rec.failure = { frame, invariant, message };
+  let failed = false;
+  const fail = (f: NonNullable<ActionLogData['failure']>, log: ActionLogData | null) => {
+    if (failed) return;
+    failed = true;
     stopFuzz();
-    const log = JSON.stringify(rec.data());
+    const json = log ? JSON.stringify(log) : '';
     console.error(
-      `[ea] invariant "${invariant}" broken at frame ${frame} (t = ${lab.model.time.toFixed(3)} s): ${message}. seed=${o.seed} ` +
+      `[ea] invariant "${f.invariant}" broken at frame ${f.frame}: ${f.message}. seed=${o.seed} ` +
         `(reproduce: open with ?fuzz&ea&seed=${o.seed}, or replay the action log headless: npx meniscus replay LOG.json). ` +
-        (log.length < 200_000 ? `action log: ${log}` : `action log: ${log.length} bytes, read it with meniscusDebug.log()`),
+        (log && json.length < 200_000 ? `action log: ${json}` : `action log: ${json.length} bytes, read it with meniscusDebug.log()`),
     );
   };
-  const rec = new ActionRecorder(lab.model, o.fuzz ? o.seed : null, mode, (frame) => {
-    if (!o.ea || rec.failure) return;
-    checks++;
-    const v = checkWorld(lab.model.world);
-    if (v) return fail(frame, v.invariant, v.message);
-    if (checks % GPU_EVERY === 1) {
+  // the model's invariants are checked where it steps (its worker, or this thread): a failure is told here
+  host.onFailure((f, log) => fail(f, log));
+  // the GPU buffers are the page's: scanned here, a few times a second
+  if (o.ea) {
+    const gpu = setInterval(() => {
+      if (failed) return clearInterval(gpu);
       gpuChecks++;
       const g = checkGpuBuffers(lab.view.scene);
-      if (g.bad) fail(frame, 'gpu', `non-finite value in a GPU buffer: ${g.bad}`);
-    }
-  }, o.fuzz);
+      if (!g.bad) return;
+      gpuFailure = { frame: host.model.steps, invariant: 'gpu', message: `non-finite value in a GPU buffer: ${g.bad}` };
+      fail(gpuFailure, null);
+    }, GPU_EVERY_MS);
+  }
+  const status = async (): Promise<DebugStatus> => {
+    const d = await host.debug(false);
+    return { seed: o.seed, fuzz: o.fuzz, ea: o.ea, mode, frames: d.status.frames, events: fuzzer?.events ?? 0, checks: d.status.checks, gpuChecks, failure: d.status.failure ?? gpuFailure };
+  };
 
   if (o.fuzz) {
     const ids = [...lab.grabbables.all()].map((g) => g.id);
@@ -125,8 +135,13 @@ export function installHardening(lab: HardenedLab, o: HardeningOptions): void {
   }
 
   const hook = {
-    status: (): DebugStatus => ({ seed: o.seed, fuzz: o.fuzz, ea: o.ea, mode, frames: rec.frameCount, events: fuzzer?.events ?? 0, checks, gpuChecks, failure: rec.failure ?? null }),
-    log: () => rec.data(),
+    status,
+    log: async () => (await host.debug(true)).log!,
+    /** the status, the log and the report, all of one step (the lab keeps stepping between two reads) */
+    capture: async () => {
+      const d = await host.debug(true);
+      return { status: { seed: o.seed, fuzz: o.fuzz, ea: o.ea, mode, frames: d.status.frames, events: fuzzer?.events ?? 0, checks: d.status.checks, gpuChecks, failure: d.status.failure ?? gpuFailure }, log: d.log!, report: d.report };
+    },
     listeners: () => listenerCount(),
     gpu: () => {
       const m = lab.view.renderer.info;

@@ -8,6 +8,11 @@ import type { DropListener, LabModel } from '../../lab/lab-model';
 import type { LabSnapshot } from '../../lab/lab-snapshot';
 import type { ViewFrameReader } from '../../lab/mirror/view-frame';
 import type { LabReport } from '../../lab/report';
+import type { ActionLogData } from '../../lab/action-log';
+import { CheckedRecording, type RecordingOptions } from '../../lab/checked-recording';
+import type { DebugCapture } from './protocol';
+
+export type FailureListener = (failure: NonNullable<ActionLogData['failure']>, log: ActionLogData) => void;
 
 export interface ModelHost {
   /** the model the view, the input and the words read: the model itself, or the worker's replica */
@@ -30,6 +35,12 @@ export interface ModelHost {
   readonly thread: 'main' | 'worker';
   /** the model's fixed step, s */
   readonly dt: number;
+  /** the recorded run's status (?fuzz, ?ea), its log when asked and the report, all of one step */
+  debug(withLog: boolean): Promise<DebugCapture>;
+  /** resolves once the model has taken the inputs given so far and a report after them is here */
+  settled(): Promise<void>;
+  /** told once when the recorded run breaks an invariant */
+  onFailure(l: FailureListener): void;
 }
 
 /** The model on the main thread. */
@@ -37,8 +48,28 @@ export class InThreadHost implements ModelHost {
   readonly mirror = null;
   readonly thread = 'main';
   modelMs = 0;
+  private readonly recording: CheckedRecording | null;
+  private failed: FailureListener = () => undefined;
 
-  constructor(readonly model: LabModel) {}
+  constructor(
+    readonly model: LabModel,
+    record: RecordingOptions | null = null,
+  ) {
+    this.recording = record ? new CheckedRecording(model, record, (f, r) => this.failed(f, r.log())) : null;
+  }
+
+  debug(withLog: boolean): Promise<DebugCapture> {
+    const r = this.recording;
+    return Promise.resolve({ status: r?.status() ?? { frames: this.model.steps, checks: 0, failure: null }, log: withLog && r ? r.log() : null, report: this.model.report() });
+  }
+
+  onFailure(l: FailureListener): void {
+    this.failed = l;
+  }
+
+  settled(): Promise<void> {
+    return Promise.resolve();
+  }
 
   get dt(): number {
     return this.model.dt;

@@ -8,6 +8,7 @@ import { benchModel, freeBench } from '../../lab/bench-layout';
 import type { LabModel } from '../../lab/lab-model';
 import { ViewFrameWriter, frameBuffers } from '../../lab/mirror/view-frame';
 import type { LabReport } from '../../lab/report';
+import { CheckedRecording } from '../../lab/checked-recording';
 import { lessonLayout, lessonScript } from '../../lesson/index';
 import { findLesson } from '../lessons';
 import type { BenchName, FromWorker, ToWorker } from './protocol';
@@ -24,6 +25,8 @@ export class ModelRunner {
   private model: LabModel | null = null;
   private writer: ViewFrameWriter | null = null;
   private everyFrame = false;
+  private slow = 1;
+  private recording: CheckedRecording | null = null;
   private readonly samples: LabReport[] = [];
   private readonly drops: [number, string, number][] = [];
 
@@ -35,6 +38,15 @@ export class ModelRunner {
     const m = this.model;
     if (!m) throw new Error('model worker: a message before init');
     if (msg.type === 'snapshot') return this.post({ type: 'snapshot', id: msg.id, snapshot: m.snapshot() }, []);
+    if (msg.type === 'debug') {
+      const r = this.recording;
+      const debug = { status: r?.status() ?? { frames: m.steps, checks: 0, failure: null }, log: msg.log && r ? r.log() : null, report: m.report() };
+      return this.post({ type: 'debug', id: msg.id, debug }, []);
+    }
+    if (msg.type === 'reports') {
+      this.everyFrame = msg.everyFrame;
+      return;
+    }
     const t0 = performance.now();
     for (const op of msg.ops) {
       try {
@@ -45,7 +57,10 @@ export class ModelRunner {
     }
     const steps = m.advance(msg.dt, msg.speed);
     const frame = this.writer!.write(msg.dt, msg.reuse);
-    const report = this.everyFrame || this.samples.length ? m.report() : null;
+    const report = this.everyFrame || msg.report || this.samples.length ? m.report() : null;
+    // a slower CPU's worker: the frame's work takes `slow` times as long (a busy wait, as a slow core would be busy)
+    const took = performance.now() - t0;
+    if (this.slow > 1) for (const until = t0 + took * this.slow; performance.now() < until; );
     const out: FromWorker = { type: 'frame', seq: msg.seq, steps, frame, report, samples: this.samples.splice(0), drops: this.drops.splice(0), driving: m.driving, model_ms: performance.now() - t0 };
     this.post(out, frameBuffers(frame));
   }
@@ -56,7 +71,9 @@ export class ModelRunner {
     if (msg.drive && msg.bench.lesson) m.drive(lessonScript(findLesson(msg.bench.lesson)!, msg.bench.unknowns, m.dt));
     this.model = m;
     this.writer = new ViewFrameWriter(m);
+    if (msg.record) this.recording = new CheckedRecording(m, msg.record, (failure, rec) => this.post({ type: 'failure', failure, log: rec.log() }, []));
     this.everyFrame = msg.reportEveryFrame;
+    this.slow = Number.isFinite(msg.slow) ? Math.max(1, Math.min(10, msg.slow)) : 1;
     m.onDrop((t, id, mL) => this.drops.push([t, id, mL]));
     const every = msg.sampleEvery;
     if (every > 0) m.onSample(every, (r) => this.samples.push(r));

@@ -9,6 +9,8 @@ import type { KindOp, LabOp } from '../../lab/lab-model';
 import type { LabReport } from '../../lab/report';
 import type { LabSnapshot } from '../../lab/lab-snapshot';
 import type { ViewFrame } from '../../lab/mirror/view-frame';
+import type { ActionLogData } from '../../lab/action-log';
+import type { RecordingOptions, RecordingStatus } from '../../lab/checked-recording';
 
 /** Which bench: a shipped lesson's with the learner's unknowns, or the free bench (lesson null). */
 export interface BenchName {
@@ -26,11 +28,20 @@ export type ToWorker =
       drive: boolean;
       /** a report with every frame (the test harness), not only at the samples */
       reportEveryFrame: boolean;
+      /** record every input and step, and check the invariants (?fuzz, ?ea); null: not recorded */
+      record: RecordingOptions | null;
+      /** slow the model by this factor (the browser bench's throttled run: CDP's CPU throttle does not reach a worker) */
+      slow: number;
       /** sample a report every this many fixed steps (the lesson session's samples; 0: none) */
       sampleEvery: number;
     }
-  | { type: 'frame'; seq: number; dt: number; speed: number; ops: (LabOp | KindOp)[]; reuse: Float64Array | null }
+  /** `report`: answer with a report after this frame (someone waits to read what its inputs did) */
+  | { type: 'frame'; seq: number; dt: number; speed: number; ops: (LabOp | KindOp)[]; reuse: Float64Array | null; report?: boolean }
   | { type: 'snapshot'; id: number }
+  /** the recording's status, its log (when asked) and the report, all of one step */
+  | { type: 'debug'; id: number; log: boolean }
+  /** from now on a report with every frame (the test harness reads reports as it pleases) */
+  | { type: 'reports'; everyFrame: boolean }
   /** testing only: the worker throws at its next message, as a crashed one would */
   | { type: 'crash' };
 
@@ -55,5 +66,15 @@ export type FromWorker =
       model_ms: number;
     }
   | { type: 'snapshot'; id: number; snapshot: LabSnapshot }
+  | { type: 'debug'; id: number; debug: DebugCapture }
+  /** an invariant broke (the recording's first failure), with the log up to it */
+  | { type: 'failure'; failure: NonNullable<ActionLogData['failure']>; log: ActionLogData }
   /** an input the model refused with an error (a restore that does not fit: the message names the field) */
   | { type: 'refused'; seq: number; message: string };
+
+/** A recorded run's status, log and report, taken at one step. */
+export interface DebugCapture {
+  status: RecordingStatus;
+  log: ActionLogData | null;
+  report: LabReport;
+}

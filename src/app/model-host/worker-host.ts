@@ -14,8 +14,9 @@ import type { DropListener, KindOp, LabModel, LabOp } from '../../lab/lab-model'
 import type { LabSnapshot } from '../../lab/lab-snapshot';
 import { ViewFrameReader } from '../../lab/mirror/view-frame';
 import type { LabReport } from '../../lab/report';
-import type { ModelHost } from './model-host';
-import type { BenchName, FromWorker, ToWorker } from './protocol';
+import type { FailureListener, ModelHost } from './model-host';
+import type { BenchName, DebugCapture, FromWorker, ToWorker } from './protocol';
+import type { RecordingOptions } from '../../lab/checked-recording';
 
 /** What the host talks to: a Worker, or an in-process stand-in in the unit tests. */
 export interface WorkerPort {
@@ -31,6 +32,10 @@ export interface WorkerHostOptions {
   drive: boolean;
   /** a report with every frame (the test harness) */
   reportEveryFrame: boolean;
+  /** slow the model by this factor (the bench's throttled run), default 1 */
+  slow?: number;
+  /** record and check the run (?fuzz, ?ea) */
+  record?: RecordingOptions | null;
   /** samples every this many fixed steps (the lesson session's) */
   sampleEvery: number;
   /** told when a dead worker was restarted */
@@ -42,6 +47,8 @@ interface Batch {
   dt: number;
   speed: number;
   ops: (LabOp | KindOp)[];
+  /** someone waits for a report after it */
+  report?: boolean;
 }
 
 /** frames in flight before the next ones wait and merge */
@@ -74,6 +81,10 @@ export class WorkerHost implements ModelHost {
   private snapshotAskedAt = 0;
   private snapshotId = 0;
   private readonly snapshots = new Map<number, { seq: number; resolve: (s: LabSnapshot) => void }>();
+  private readonly debugs = new Map<number, (d: DebugCapture) => void>();
+  private failed: FailureListener = () => undefined;
+  /** waiting for the answer to a batch, with a report: by the batch */
+  private readonly waiting: { seq: number; resolve: () => void }[] = [];
   private lastSteps = 0;
   private reuse: Float64Array | null = null;
   private muted = false;
@@ -118,7 +129,7 @@ export class WorkerHost implements ModelHost {
         clearTimeout(timer);
         resolve({ port, report: e.data.report });
       };
-      port.postMessage({ type: 'init', bench: opts.bench, snapshot, drive, reportEveryFrame: opts.reportEveryFrame, sampleEvery: opts.sampleEvery });
+      port.postMessage({ type: 'init', bench: opts.bench, snapshot, drive, reportEveryFrame: opts.reportEveryFrame, sampleEvery: opts.sampleEvery, slow: opts.slow ?? 1, record: opts.record ?? null });
     });
   }
 
@@ -172,7 +183,7 @@ export class WorkerHost implements ModelHost {
     this.sentAt.set(b.seq, performance.now());
     const reuse = this.reuse;
     this.reuse = null;
-    this.port.postMessage({ type: 'frame', seq: b.seq, dt: b.dt, speed: b.speed, ops: b.ops, reuse }, reuse ? [reuse.buffer as ArrayBuffer] : []);
+    this.port.postMessage({ type: 'frame', seq: b.seq, dt: b.dt, speed: b.speed, ops: b.ops, reuse, report: b.report }, reuse ? [reuse.buffer as ArrayBuffer] : []);
   }
 
   private watch(): void {
@@ -185,6 +196,15 @@ export class WorkerHost implements ModelHost {
       const s = this.snapshots.get(m.id);
       this.snapshots.delete(m.id);
       s?.resolve(m.snapshot);
+      return;
+    }
+    if (m.type === 'debug') {
+      this.debugs.get(m.id)?.(m.debug);
+      this.debugs.delete(m.id);
+      return;
+    }
+    if (m.type === 'failure') {
+      this.failed(m.failure, m.log);
       return;
     }
     if (m.type === 'refused') {
@@ -212,6 +232,11 @@ export class WorkerHost implements ModelHost {
     if (m.report) {
       this.latest = m.report;
       this.localReport = false;
+    }
+    for (let i = this.waiting.length - 1; i >= 0; i--) {
+      if (this.waiting[i].seq > m.seq) continue;
+      this.waiting[i].resolve();
+      this.waiting.splice(i, 1);
     }
     if (m.seq > this.delivered) {
       this.delivered = m.seq;
@@ -268,7 +293,34 @@ export class WorkerHost implements ModelHost {
     this.log = this.log.filter((b) => b.seq > seq);
   }
 
-  /** testing only: makes the worker throw, as a crashed one would */
+  settled(): Promise<void> {
+    // the inputs given so far go with the next frame's batch (or the one waiting to be sent)
+    this.held ??= { seq: ++this.seq, dt: 0, speed: 1, ops: [] };
+    this.held.report = true;
+    const seq = this.held.seq;
+    return new Promise((resolve) => this.waiting.push({ seq, resolve }));
+  }
+
+  debug(withLog: boolean): Promise<DebugCapture> {
+    const id = ++this.snapshotId;
+    return new Promise((resolve) => {
+      this.debugs.set(id, resolve);
+      this.port.postMessage({ type: 'debug', id, log: withLog });
+    });
+  }
+
+  onFailure(l: FailureListener): void {
+    this.failed = l;
+  }
+
+  /** From now on a report with every frame, not only at the samples (the test hook: a test reads reports as it pleases). */
+  reportEveryFrame(): void {
+    if (this.opts.reportEveryFrame) return;
+    this.opts.reportEveryFrame = true;
+    this.port.postMessage({ type: 'reports', everyFrame: true });
+  }
+
+  /** testing only: stops the worker, as a browser ends one (in the unit tests' stand-in: throws, as a crashed one would) */
   crash(): void {
     this.port.postMessage({ type: 'crash' });
   }

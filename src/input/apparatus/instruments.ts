@@ -25,7 +25,7 @@ export const instrumentsInput: ApparatusInput<InstrumentsViewPart> = {
       });
     }
     return {
-      keys: ({ say, t, nameOf, isGlass, colourWords }) => {
+      keys: ({ say, t, nameOf, isGlass, colourWords, settled }) => {
         const keys = new InstrumentKeys({
           meter: () => inst.meters.keys().next().value ?? null,
           thermometer: () => inst.thermometers.keys().next().value ?? null,
@@ -45,6 +45,7 @@ export const instrumentsInput: ApparatusInput<InstrumentsViewPart> = {
             return s ? { colour: colourWords(s.color), chart_pH: s.chart_pH } : null;
           },
           say,
+          settled,
           t,
           nameOf,
           isGlass,

@@ -39,6 +39,8 @@ export interface ApparatusKeyContext {
   isGlass(id: string): boolean;
   /** a colour (sRGB hex, as the report gives it) in words */
   colourWords(hex: string): string;
+  /** resolves once the model has taken the inputs given so far (it may run on another thread): read what they did from its report then */
+  settled(): Promise<void>;
 }
 
 export type KindKeyboardHooks = Partial<Pick<KeyboardActions, 'stopcockOf' | 'setStopcock' | 'pipetteOf' | 'setSuction'>>;

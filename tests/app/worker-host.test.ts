@@ -1,0 +1,166 @@
+// The model behind the thread boundary gives the same lab as the model in the calling thread:
+// the same ops, frame by frame, through WorkerHost and ModelRunner (src/app/model-host) over an
+// in-process port that structured-clones every message as postMessage does, against a LabModel
+// driven directly. A drop, a pour and a burette delivery end in identical reports and snapshots;
+// the lesson session's samples arrive at the same steps; a worker that dies is restarted from
+// its last snapshot with every frame since played again, and nothing is lost; a restore that does
+// not fit is refused on the page, naming the field, and reaches no worker.
+import { describe, expect, it } from 'vitest';
+import { drawUnknowns } from '../../src/lesson/unknowns';
+import { benchModel, freeBench } from '../../src/lab/bench-layout';
+import type { LabModel } from '../../src/lab/lab-model';
+import type { LabReport } from '../../src/lab/report';
+import { lessonLayout, sampleEvery } from '../../src/lesson/index';
+import { Quat } from '../../src/liquid/math/quat';
+import { Vec3 } from '../../src/liquid/math/vec3';
+import { findLesson } from '../../src/app/lessons';
+import { ModelRunner } from '../../src/app/model-host/model-runner';
+import type { BenchName, FromWorker, ToWorker } from '../../src/app/model-host/protocol';
+import { WorkerHost, type WorkerPort } from '../../src/app/model-host/worker-host';
+
+/** A worker in this process: messages both ways are structured clones, delivered on a later task. */
+class LocalPort implements WorkerPort {
+  onmessage: ((e: { data: FromWorker }) => void) | null = null;
+  onerror: ((e: { message?: string }) => void) | null = null;
+  dead = false;
+  private readonly runner = new ModelRunner((m) => {
+    const c = structuredClone(m);
+    setTimeout(() => !this.dead && this.onmessage?.({ data: c }), 0);
+  });
+  postMessage(m: ToWorker): void {
+    const c = structuredClone(m);
+    setTimeout(() => {
+      if (this.dead) return;
+      try {
+        this.runner.handle(c);
+      } catch (e) {
+        this.onerror?.({ message: (e as Error).message });
+      }
+    }, 0);
+  }
+  terminate(): void {
+    this.dead = true;
+  }
+}
+
+const settle = () => new Promise((r) => setTimeout(r, 0));
+
+/** Waits until the host has an answer to every frame it sent. */
+async function drain(host: WorkerHost): Promise<void> {
+  for (let i = 0; i < 200; i++) {
+    await settle();
+    if ((host as unknown as { sentAt: Map<number, number> }).sentAt.size === 0 && !(host as unknown as { held: unknown }).held) return;
+  }
+  throw new Error('the worker never answered');
+}
+
+type Inputs = (m: LabModel, frame: number) => void;
+
+/** The same frames through the worker host and straight into a model of this thread. */
+async function both(bench: BenchName, layout: () => LabModel, inputs: Inputs, frames: number, opts: { crashAt?: number } = {}) {
+  const direct = layout();
+  const replica = layout();
+  const ports: LocalPort[] = [];
+  const restarts: string[] = [];
+  const host = await WorkerHost.start(
+    replica,
+    () => {
+      const p = new LocalPort();
+      ports.push(p);
+      return p;
+    },
+    { bench, drive: false, reportEveryFrame: true, sampleEvery: sampleEvery(direct.dt), onRestart: (why) => restarts.push(why) },
+  );
+  const viaHost: number[] = [];
+  const inThread: number[] = [];
+  host.onSample(sampleEvery(direct.dt), (r) => viaHost.push(r.time_s));
+  direct.onSample(sampleEvery(direct.dt), (r) => inThread.push(r.time_s));
+  for (let f = 0; f < frames; f++) {
+    inputs(direct, f);
+    direct.advance(1 / 60);
+    inputs(replica, f);
+    host.advance(1 / 60, 1);
+    if (f === opts.crashAt) host.crash();
+    // now and then let the worker fall behind, so frames merge
+    if (f % 7 !== 3) await drain(host);
+  }
+  await drain(host);
+  return { direct, host, viaHost, inThread, restarts, ports };
+}
+
+/** The report less the step timings, the only fields that are the wall clock's, not the model's. */
+function comparable(r: LabReport): unknown {
+  const o = JSON.parse(JSON.stringify(r));
+  delete o.diagnostics.step_ms_median;
+  delete o.diagnostics.step_ms_p99;
+  return o;
+}
+
+const q = new Quat();
+
+describe('the model on a worker', () => {
+  it('a drop and a pour give the same report and snapshot as in the calling thread', async () => {
+    const inputs: Inputs = (m, f) => {
+      if (f === 0) m.setPose('dropper-naoh', new Vec3(m.world.container('beaker-100').position.x, 0.18, m.world.container('beaker-100').position.z), q);
+      if (f > 0 && f < 60 && f % 10 === 0) m.drop('dropper-naoh');
+      if (f >= 60 && f < 200) {
+        const c = m.world.container('beaker-250');
+        m.setPose('beaker-250', new Vec3(c.position.x, 0.14, c.position.z), new Quat().setAxisAngle(new Vec3(0, 0, 1), Math.min(1.6, (f - 60) * 0.02)));
+      }
+    };
+    const { direct, host, viaHost, inThread, restarts } = await both({ lesson: null, unknowns: {} }, () => benchModel(freeBench()), inputs, 260);
+    expect(restarts).toEqual([]);
+    const r = host.report();
+    expect(r.totals.sourced_mL).toBeGreaterThan(0.2);
+    expect(r.totals.spilled_mL + r.containers['beaker-250'].volume_mL).toBeLessThan(direct.report().containers['beaker-250'].volume_mL + 1000);
+    expect(comparable(r)).toEqual(comparable(direct.report()));
+    expect((await host.snapshot()).world).toEqual(direct.snapshot().world);
+    // the session's samples: the same lab times, in order
+    expect(viaHost).toEqual(inThread);
+    expect(viaHost.length).toBeGreaterThan(10);
+  });
+
+  it('a burette delivery gives the same report as in the calling thread', async () => {
+    const lesson = findLesson('acid-base-titration')!;
+    const unknowns = drawUnknowns(lesson.unknowns ?? [], 'guest', lesson.id);
+    const layout = () => benchModel(lessonLayout(lesson, unknowns));
+    const inputs: Inputs = (m, f) => {
+      if (f === 10) m.setStopcock('burette', 1);
+      if (f === 200) m.setStopcock('burette', 0.15);
+      if (f === 320) m.setStopcock('burette', 0);
+    };
+    const { direct, host } = await both({ lesson: lesson.id, unknowns }, layout, inputs, 400);
+    const r = host.report();
+    expect(comparable(r)).toEqual(comparable(direct.report()));
+    const delivered = direct.report().containers.burette.volume_mL;
+    expect(delivered).toBeLessThan(layout().report().containers.burette.volume_mL - 1);
+  });
+
+  it('a worker that dies is restarted from its last snapshot, and no input is lost', async () => {
+    const inputs: Inputs = (m, f) => {
+      if (f === 0) m.setPose('dropper-naoh', new Vec3(m.world.container('beaker-100').position.x, 0.18, m.world.container('beaker-100').position.z), q);
+      if (f > 0 && f % 15 === 0) m.drop('dropper-naoh');
+    };
+    const { direct, host, restarts, ports } = await both({ lesson: null, unknowns: {} }, () => benchModel(freeBench()), inputs, 240, { crashAt: 150 });
+    expect(restarts.length).toBe(1);
+    expect(ports.length).toBe(2);
+    expect(ports[0].dead).toBe(true);
+    const r = host.report();
+    const d = direct.report();
+    // every drop reached the restarted model: the same liquid, drop for drop
+    expect(r.totals.sourced_mL).toBeCloseTo(d.totals.sourced_mL, 9);
+    expect(r.containers['beaker-100'].volume_mL).toBeCloseTo(d.containers['beaker-100'].volume_mL, 6);
+    expect(r.time_s).toBe(d.time_s);
+  });
+
+  it('a restore that does not fit is refused on the page, naming the field', async () => {
+    const replica = benchModel(freeBench());
+    const host = await WorkerHost.start(replica, () => new LocalPort(), { bench: { lesson: null, unknowns: {} }, drive: false, reportEveryFrame: true, sampleEvery: 0 });
+    const snap = replica.snapshot() as unknown as { world: { containers: { volume: number }[] } };
+    snap.world.containers[0].volume = -1;
+    expect(() => replica.restore(snap)).toThrow(/world\.containers\.0\.volume/);
+    host.advance(1 / 60, 1);
+    await drain(host);
+    expect(host.report().containers[replica.world.containers[0].id].volume_mL).toBeGreaterThan(0);
+  });
+});
