@@ -18,7 +18,8 @@ export async function anIceCubeDroppedInFloatsAndMelts({ context, url, artifacts
   for (let i = 0; i < 80 && (await focused()) !== 'ice-2'; i++) await page.keyboard.press('Tab');
   assert((await focused()) === 'ice-2', 'Tab reached the ice cube');
   await page.keyboard.press('Enter');
-  assert((await report(page)).solids['ice-2'].held, 'Enter picked the ice cube up');
+  // the model (on its worker) reports the hold a frame or two later
+  assert((await waitReport(page, (x) => x.solids['ice-2'].held, 3000)).solids['ice-2'].held, 'Enter picked the ice cube up');
   let over = false;
   for (let i = 0; i < 24 && !over; i++) {
     await page.keyboard.press('ArrowRight');

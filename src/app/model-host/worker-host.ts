@@ -87,6 +87,8 @@ export class WorkerHost implements ModelHost {
   private readonly waiting: { seq: number; resolve: () => void }[] = [];
   private lastSteps = 0;
   private reuse: Float64Array | null = null;
+  /** the newest frame received, shown at the start of the next advance */
+  private shown: Extract<FromWorker, { type: 'frame' }> | null = null;
   private muted = false;
   /** ids posed by ops not yet answered, with the batch that carried them */
   private readonly posed = new Map<string, { seq: number; position: number[]; orientation: number[] }>();
@@ -153,6 +155,7 @@ export class WorkerHost implements ModelHost {
   }
 
   advance(dt: number, speed: number): number {
+    this.show();
     const ops = this.ops;
     this.ops = [];
     if (this.held) {
@@ -217,18 +220,13 @@ export class WorkerHost implements ModelHost {
     this.lastSteps = m.steps;
     this.modelMs = m.model_ms;
     this.driving = m.driving;
-    this.muted = true;
-    try {
-      this.mirror.apply(m.frame);
-      // what the hands moved since this frame's batch stays where the hands have it
-      for (const [id, p] of this.posed) {
-        if (p.seq <= m.seq) this.posed.delete(id);
-        else this.model.apply({ op: 'pose', id, position: p.position, orientation: p.orientation });
-      }
-    } finally {
-      this.muted = false;
+    // the newest frame is shown at the start of the next one, so a frame's view and its readers see one state
+    if (this.shown) {
+      // a newer frame before the view drew this one: its colour cells are kept, its state dropped
+      this.mirror.cells(this.shown.frame);
+      this.reuse = this.shown.frame.fields;
     }
-    this.reuse = m.frame.fields;
+    this.shown = m;
     if (m.report) {
       this.latest = m.report;
       this.localReport = false;
@@ -244,6 +242,24 @@ export class WorkerHost implements ModelHost {
       for (const r of m.samples) for (const l of this.sampleListeners) l(r);
     }
     this.flush();
+  }
+
+  /** Writes the newest view frame into the replica; the poses the hands gave since its batch stay where the hands have them. */
+  private show(): void {
+    const m = this.shown;
+    if (!m) return;
+    this.shown = null;
+    this.muted = true;
+    try {
+      this.mirror.apply(m.frame);
+      for (const [id, p] of this.posed) {
+        if (p.seq <= m.seq) this.posed.delete(id);
+        else this.model.apply({ op: 'pose', id, position: p.position, orientation: p.orientation });
+      }
+    } finally {
+      this.muted = false;
+    }
+    this.reuse = m.frame.fields;
   }
 
   get dt(): number {

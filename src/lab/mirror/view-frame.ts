@@ -114,8 +114,13 @@ export class ViewFrameReader {
     const after = visitLab(r.world, this.displays, u);
     if (u.i !== f.fields.length) throw new Error(`view frame: ${f.fields.length} numbers, this bench reads ${u.i}`);
     after();
+    this.cells(f);
+    r.showKindState(f.kinds);
+  }
+
+  /** Only a frame's colour cells and puddle colours (a frame that is not shown: a newer one came before the view drew). */
+  cells(f: ViewFrame): void {
     for (const c of f.colours) this.mixing[c.glass]?.receive(c);
     if (f.puddle) this.puddle.receive(f.puddle);
-    r.showKindState(f.kinds);
   }
 }
