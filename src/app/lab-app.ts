@@ -20,6 +20,7 @@ import { LessonSession, lessonLayout, lessonScript, Notebook, sampleEvery } from
 import { InThreadHost, type ModelHost } from './model-host/model-host';
 import workerUrl from 'virtual:model-worker-url';
 import { type WorkerHostOptions, type WorkerPort, WorkerHost } from './model-host/worker-host';
+import { InPagePort } from './model-host/in-page-port';
 import type { KeyValueStore } from '../storage/kv';
 import { Access } from './access';
 import { Lab } from './lab';
@@ -117,19 +118,14 @@ export interface LabApp {
 }
 
 /**
- * The model's host: a module worker with a replica of `model` here, or `model` itself in this
- * thread (?worker=off, the fuzzers, or a worker that cannot start: the lab still runs, slower).
+ * The model's host: a module worker with a replica of `model` here (the same runner in the page
+ * if no worker can start), or `model` itself in this thread (?worker=off, a browser without
+ * workers). A worker boots while the lab is built; createLabApp waits for it before it returns.
  */
-async function modelHost(model: LabModel, worker: boolean, o: WorkerHostOptions): Promise<ModelHost> {
+function modelHost(model: LabModel, worker: boolean, o: WorkerHostOptions): ModelHost {
   if (!worker || typeof Worker === 'undefined') return new InThreadHost(model, o.record);
-  try {
-    const spawn = () => new Worker(workerUrl, { type: 'module', name: 'meniscus-model' }) as unknown as WorkerPort;
-    return await WorkerHost.start(model, spawn, o);
-  } catch (e) {
-    console.warn(`the model runs in the page's thread: ${e instanceof Error ? e.message : String(e)}`);
-    model.replicaOf(null);
-    return new InThreadHost(model, o.record);
-  }
+  const spawn = () => new Worker(workerUrl, { type: 'module', name: 'meniscus-model' }) as unknown as WorkerPort;
+  return new WorkerHost(model, spawn, o, () => new InPagePort());
 }
 
 export async function createLabApp(root: HTMLElement, opts: LabAppOptions): Promise<LabApp> {
@@ -149,7 +145,7 @@ export async function createLabApp(root: HTMLElement, opts: LabAppOptions): Prom
   const prefs = preferences();
   const bench = { lesson: lesson && player ? lesson.id : null, unknowns: player?.unknowns ?? {} };
   const model = benchModel(layout);
-  const host = await modelHost(model, p.worker, {
+  const host = modelHost(model, p.worker, {
     record: opts.record ?? null, bench, drive: replaying, reportEveryFrame: false, slow: p.modelSlow, sampleEvery: sampleEvery(model.dt), onRestart: () => opts.onModelRestart?.() });
   const lab = new Lab(root, layout, i18n, prefs, host, { particles: opts.particles });
   const access = new Access(lab, root, prefs);
@@ -161,6 +157,7 @@ export async function createLabApp(root: HTMLElement, opts: LabAppOptions): Prom
   }
   const session = new LessonSession(host, lesson, { notebook, ...(player ? { player } : {}) });
   const ui = new LessonUI(lab, session, i18n, root, { onLanguage: saveLanguage, ...(opts.showSeed ? { learnerId: opts.seed } : {}) });
+  await host.ready;
   return { lab, access, session, ui, i18n, replaying, scoped, progress };
 }
 

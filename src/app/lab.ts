@@ -349,7 +349,9 @@ export class Lab implements LabPorts {
     this.view.sync(this.world.particles, Math.min(dt, MAX_FRAME_DT));
     this.apparatus.sync({ labDt: Math.min(dt, MAX_FRAME_DT) * this.timeScale, time: this.model.time });
     this.updateHud();
-    const js = performance.now() - t0;
+    // the worker's messages handled since the last frame are this frame's main-thread work too
+    const msg = this.host.takeMessageMs();
+    const js = performance.now() - t0 + msg;
     this.stats.js.push(js);
     this.stats.view.push(js - (a1 - a0));
     this.view.render();

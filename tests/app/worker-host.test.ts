@@ -4,7 +4,8 @@
 // driven directly. A drop, a pour and a burette delivery end in identical reports and snapshots;
 // the lesson session's samples arrive at the same steps; a worker that dies is restarted from
 // its last snapshot with every frame since played again, and nothing is lost; a restore that does
-// not fit is refused on the page, naming the field, and reaches no worker.
+// not fit is refused on the page, naming the field, and reaches no worker; a worker that cannot
+// start is replaced by the runner in the page.
 import { describe, expect, it } from 'vitest';
 import { drawUnknowns } from '../../src/lesson/unknowns';
 import { benchModel, freeBench } from '../../src/lab/bench-layout';
@@ -14,34 +15,9 @@ import { lessonLayout, sampleEvery } from '../../src/lesson/index';
 import { Quat } from '../../src/liquid/math/quat';
 import { Vec3 } from '../../src/liquid/math/vec3';
 import { findLesson } from '../../src/app/lessons';
-import { ModelRunner } from '../../src/app/model-host/model-runner';
-import type { BenchName, FromWorker, ToWorker } from '../../src/app/model-host/protocol';
-import { WorkerHost, type WorkerPort } from '../../src/app/model-host/worker-host';
-
-/** A worker in this process: messages both ways are structured clones, delivered on a later task. */
-class LocalPort implements WorkerPort {
-  onmessage: ((e: { data: FromWorker }) => void) | null = null;
-  onerror: ((e: { message?: string }) => void) | null = null;
-  dead = false;
-  private readonly runner = new ModelRunner((m) => {
-    const c = structuredClone(m);
-    setTimeout(() => !this.dead && this.onmessage?.({ data: c }), 0);
-  });
-  postMessage(m: ToWorker): void {
-    const c = structuredClone(m);
-    setTimeout(() => {
-      if (this.dead) return;
-      try {
-        this.runner.handle(c);
-      } catch (e) {
-        this.onerror?.({ message: (e as Error).message });
-      }
-    }, 0);
-  }
-  terminate(): void {
-    this.dead = true;
-  }
-}
+import { InPagePort } from '../../src/app/model-host/in-page-port';
+import type { BenchName } from '../../src/app/model-host/protocol';
+import { WorkerHost } from '../../src/app/model-host/worker-host';
 
 const settle = () => new Promise((r) => setTimeout(r, 0));
 
@@ -60,17 +36,15 @@ type Inputs = (m: LabModel, frame: number) => void;
 async function both(bench: BenchName, layout: () => LabModel, inputs: Inputs, frames: number, opts: { crashAt?: number } = {}) {
   const direct = layout();
   const replica = layout();
-  const ports: LocalPort[] = [];
+  const ports: InPagePort[] = [];
   const restarts: string[] = [];
-  const host = await WorkerHost.start(
-    replica,
-    () => {
-      const p = new LocalPort();
-      ports.push(p);
-      return p;
-    },
-    { bench, drive: false, reportEveryFrame: true, sampleEvery: sampleEvery(direct.dt), onRestart: (why) => restarts.push(why) },
-  );
+  const spawn = () => {
+    const p = new InPagePort();
+    ports.push(p);
+    return p;
+  };
+  const host = new WorkerHost(replica, spawn, { bench, drive: false, reportEveryFrame: true, sampleEvery: sampleEvery(direct.dt), onRestart: (why) => restarts.push(why) }, spawn);
+  await host.ready;
   const viaHost: number[] = [];
   const inThread: number[] = [];
   host.onSample(sampleEvery(direct.dt), (r) => viaHost.push(r.time_s));
@@ -153,9 +127,23 @@ describe('the model on a worker', () => {
     expect(r.time_s).toBe(d.time_s);
   });
 
+  it('a worker that cannot start is replaced by the runner in the page', async () => {
+    const replica = benchModel(freeBench());
+    const broken = () => ({ postMessage: () => undefined, terminate: () => undefined, onmessage: null, set onerror(f: ((e: { message?: string }) => void) | null) { setTimeout(() => f?.({ message: 'blocked by CSP' }), 0); } });
+    const host = new WorkerHost(replica, broken, { bench: { lesson: null, unknowns: {} }, drive: false, reportEveryFrame: true, sampleEvery: 0 }, () => new InPagePort());
+    await host.ready;
+    replica.setTap(true);
+    for (let i = 0; i < 30; i++) {
+      host.advance(1 / 60, 1);
+      await drain(host);
+    }
+    expect(host.report().totals.sourced_mL).toBeGreaterThan(5);
+  });
+
   it('a restore that does not fit is refused on the page, naming the field', async () => {
     const replica = benchModel(freeBench());
-    const host = await WorkerHost.start(replica, () => new LocalPort(), { bench: { lesson: null, unknowns: {} }, drive: false, reportEveryFrame: true, sampleEvery: 0 });
+    const host = new WorkerHost(replica, () => new InPagePort(), { bench: { lesson: null, unknowns: {} }, drive: false, reportEveryFrame: true, sampleEvery: 0 }, () => new InPagePort());
+    await host.ready;
     const snap = replica.snapshot() as unknown as { world: { containers: { volume: number }[] } };
     snap.world.containers[0].volume = -1;
     expect(() => replica.restore(snap)).toThrow(/world\.containers\.0\.volume/);

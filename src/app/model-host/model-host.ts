@@ -37,6 +37,10 @@ export interface ModelHost {
   readonly dt: number;
   /** the recorded run's status (?fuzz, ?ea), its log when asked and the report, all of one step */
   debug(withLog: boolean): Promise<DebugCapture>;
+  /** the main thread's time spent on the model's messages since the last call, ms (counted in the frame's JS) */
+  takeMessageMs(): number;
+  /** resolves once the model's thread is up */
+  readonly ready: Promise<void>;
   /** resolves once the model has taken the inputs given so far and a report after them is here */
   settled(): Promise<void>;
   /** told once when the recorded run breaks an invariant */
@@ -69,6 +73,12 @@ export class InThreadHost implements ModelHost {
 
   settled(): Promise<void> {
     return Promise.resolve();
+  }
+
+  readonly ready = Promise.resolve();
+
+  takeMessageMs(): number {
+    return 0;
   }
 
   get dt(): number {

@@ -95,27 +95,43 @@ export class WorkerHost implements ModelHost {
   private readonly sampleListeners: ((r: LabReport) => void)[] = [];
   private readonly dropListeners: DropListener[] = [];
   restarts = 0;
+  /** the main thread's time handling the worker's messages since the last takeMessageMs() */
+  private messageMs = 0;
   private restarting = false;
   private readonly source = { report: () => this.report(), forward: (op: LabOp | KindOp) => this.queue(op) };
 
-  private constructor(
+  /** resolves once the worker is up (inputs given before it wait for it); never rejects */
+  readonly ready: Promise<void>;
+
+  /**
+   * Starts the worker on the bench `model` (the replica) was built as. Until it is up, the
+   * replica's own report (the bench as built) stands for the worker's and frames wait; a worker
+   * that cannot start is replaced by `fallback` (the same runner in the page).
+   */
+  constructor(
     readonly model: LabModel,
-    private readonly spawn: () => WorkerPort,
+    private spawn: () => WorkerPort,
     private readonly opts: WorkerHostOptions,
-    ready: { port: WorkerPort; report: LabReport },
+    fallback: () => WorkerPort,
   ) {
-    this.port = ready.port;
-    this.latest = ready.report;
+    this.latest = model.report();
     this.driving = opts.drive;
     this.mirror = new ViewFrameReader(model);
-    this.listen(this.port);
     model.replicaOf(this.source);
-  }
-
-  /** Starts the worker on the bench `replica` was built as; resolves once it is ready. */
-  static async start(replica: LabModel, spawn: () => WorkerPort, opts: WorkerHostOptions): Promise<WorkerHost> {
-    const ready = await WorkerHost.boot(spawn, opts, null);
-    return new WorkerHost(replica, spawn, opts, ready);
+    this.restarting = true;
+    this.port = null as unknown as WorkerPort;
+    this.ready = WorkerHost.boot(spawn, opts, null)
+      .catch((e) => {
+        console.warn(`the model runs in the page's thread: ${e instanceof Error ? e.message : String(e)}`);
+        this.spawn = fallback;
+        return WorkerHost.boot(fallback, opts, null);
+      })
+      .then((r) => {
+        this.port = r.port;
+        this.listen(r.port);
+        this.restarting = false;
+        this.flush();
+      });
   }
 
   private static boot(spawn: () => WorkerPort, opts: WorkerHostOptions, snapshot: LabSnapshot | null, drive = opts.drive): Promise<{ port: WorkerPort; report: LabReport }> {
@@ -136,7 +152,11 @@ export class WorkerHost implements ModelHost {
   }
 
   private listen(port: WorkerPort): void {
-    port.onmessage = (e) => this.receive(e.data);
+    port.onmessage = (e) => {
+      const t0 = performance.now();
+      this.receive(e.data); // reading e.data deserialises the message: counted too
+      this.messageMs += performance.now() - t0;
+    };
     port.onerror = (e) => void this.restart(e.message ?? 'error');
   }
 
@@ -260,6 +280,12 @@ export class WorkerHost implements ModelHost {
       this.muted = false;
     }
     this.reuse = m.frame.fields;
+  }
+
+  takeMessageMs(): number {
+    const ms = this.messageMs;
+    this.messageMs = 0;
+    return ms;
   }
 
   get dt(): number {

@@ -122,9 +122,12 @@ export class MirroredPuddleColours {
 export class LabDisplays {
   readonly containers: ContainerDisplay[];
 
+  private readonly index: ReadonlyMap<string, number>;
+
   constructor(private readonly model: LabModel) {
     const S = model.chemistry.containers[0]?.sediment.settled_mol.length ?? 0;
     this.containers = model.world.containers.map(() => new ContainerDisplay(S));
+    this.index = new Map(model.world.containers.map((c, i) => [c.id, i]));
   }
 
   /** glass i's bubbles (the view's GasView), null where its liquid releases no gas */
@@ -144,7 +147,7 @@ export class LabDisplays {
   /** From the model's chemistry and lattices now (the model's thread, before packing a frame). */
   fill(): void {
     const m = this.model;
-    const index = new Map(m.world.containers.map((c, i) => [c.id, i]));
+    const index = this.index;
     m.chemistry.containers.forEach((cc, i) => {
       const d = this.containers[i];
       d.turbidity = cc.bulkColour(d.rgb);

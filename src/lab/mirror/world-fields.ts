@@ -8,7 +8,9 @@
 import type { LiquidWorld } from '../../liquid/world';
 import type { LabDisplays } from './displays';
 
-type Writable = { [i: number]: number; length: number };
+type Writable = { [i: number]: number; length: number } | Float64Array | Float32Array | Int32Array | Uint8Array;
+
+const isTyped = (a: Writable): a is Float64Array | Float32Array | Int32Array | Uint8Array => ArrayBuffer.isView(a);
 
 /** What the walk is given: an array's first n entries, and one number read or written. */
 export interface FieldVisitor {
@@ -142,9 +144,9 @@ export class FieldPacker implements FieldVisitor {
   constructor(private readonly out: Float64Array) {}
   array(a: Writable, n = a.length): void {
     const o = this.out;
-    let i = this.i;
-    for (let k = 0; k < n; k++) o[i++] = a[k];
-    this.i = i;
+    if (isTyped(a)) o.set(n === a.length ? a : a.subarray(0, n), this.i);
+    else for (let k = 0; k < n; k++) o[this.i + k] = a[k];
+    this.i += n;
   }
   num<T extends object>(obj: T, key: keyof T & string): void {
     this.out[this.i++] = (obj as Record<string, number>)[key];
@@ -161,9 +163,9 @@ export class FieldUnpacker implements FieldVisitor {
   array(a: Writable, n = a.length): void {
     const s = this.src;
     if (n > a.length || this.i + n > s.length) throw new Error(`view frame: ${s.length} numbers do not fit this bench`);
-    let i = this.i;
-    for (let k = 0; k < n; k++) a[k] = s[i++];
-    this.i = i;
+    if (isTyped(a)) a.set(s.subarray(this.i, this.i + n));
+    else for (let k = 0; k < n; k++) a[k] = s[this.i + k];
+    this.i += n;
   }
   num<T extends object>(obj: T, key: keyof T & string): void {
     if (this.i >= this.src.length) throw new Error(`view frame: ${this.src.length} numbers do not fit this bench`);
