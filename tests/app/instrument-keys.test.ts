@@ -45,8 +45,8 @@ function bench() {
     temperature: (id) => model.report().instruments.thermometers[id].temperature_C,
     strip: (id) => ({ colour: model.report().instruments.ph_strips[id].color, chart_pH: model.report().instruments.ph_strips[id].chart_pH }),
     say: (text) => said.push(text),
-    // the model is in this thread and has taken each input at once: what waits for it runs now
-    settled: () => ({ then: (f: () => void) => f() }) as unknown as Promise<void>,
+    // the model is in this thread and has taken each input at once
+    settled: () => Promise.resolve(),
     t: (key, v) => `${key}${v ? JSON.stringify(v) : ''}`,
     nameOf: (id) => id,
     isGlass: (id) => model.world.hasContainer(id),
@@ -57,13 +57,16 @@ function bench() {
 }
 
 describe('instrument keys', () => {
-  it('calibrate at two buffers, read the vinegar, dip a strip, and the thermometer, by keys alone', () => {
+  it('calibrate at two buffers, read the vinegar, dip a strip, and the thermometer, by keys alone', async () => {
+    // K and U speak once the model has taken the input (settled()): after a microtask here
+    const spoken = () => new Promise((r) => setTimeout(r, 0));
     const { model, said, press, wait } = bench();
     expect(press('b7', 'p')).toBe(true);
     expect(model.report().instruments.ph_meters.meter.in).toBe('b7');
     wait(15);
     expect(press('b7', 'k')).toBe(true);
     expect(model.report().instruments.ph_meters.meter.calibrated).toBe(1);
+    await spoken();
     expect(said.at(-1)).toContain('a11y.calibrated');
     press('b4', 'p');
     wait(15);
@@ -87,6 +90,7 @@ describe('instrument keys', () => {
     expect(said.at(-1)).toContain('a11y.probeBack');
     // a strip in the vinegar: the chart pH the report gives
     press('vinegar', 'u');
+    await spoken();
     const s = model.report().instruments.ph_strips.strips;
     expect(s.in).toBe('vinegar');
     expect(said.at(-1)).toContain(`"pH":${s.chart_pH}`);

@@ -13,8 +13,6 @@ import { distDir, glArgs, launch } from '../../scripts/browser-env.mjs';
 import { freePort, RALPH_PASS, RALPH_USER, RalphLrs, startLmsStub } from '../lms/lms-stub.mjs';
 import { assert } from './harness.mjs';
 
-const repo = new URL('../../', import.meta.url).pathname;
-
 /** A copy of the built app, so a rebuild of dist/ during the test cannot pull files from under it. */
 function privateBuild() {
   const dir = mkdtempSync(join(tmpdir(), 'meniscus-dist-'));

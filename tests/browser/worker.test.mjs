@@ -38,7 +38,7 @@ export async function aStoppedWorkerIsRestartedWithNothingLost({ context, url })
   await drops(page, at, 3);
   await page.waitForFunction(() => window.meniscus.modelRestarts() === 1, null, { timeout: 30_000 });
   // once the new worker is up, the learner is told
-  await page.waitForFunction(() => /restart/i.test(document.body.innerText), null, { timeout: 15_000 });
+  await page.waitForFunction(() => /restart/i.test(document.body.textContent), null, { timeout: 15_000 });
   await drops(page, at, 2);
   const after = await waitReport(page, (r) => r.totals.in_flight_mL < 1e-6 && r.totals.sourced_mL > 7.5 * drop_mL, 15000);
   console.log(`     restarted worker: ${(after.totals.sourced_mL / drop_mL).toFixed(2)} drops of ${drop_mL.toFixed(3)} mL; beaker ${before.containers['beaker-100'].volume_mL.toFixed(2)} → ${after.containers['beaker-100'].volume_mL.toFixed(2)} mL`);

@@ -33,15 +33,22 @@ export class ModelRunner {
   constructor(private readonly post: (m: FromWorker, transfer: Transferable[]) => void) {}
 
   handle(msg: ToWorker): void {
-    if (msg.type === 'init') return this.init(msg);
+    if (msg.type === 'init') {
+      this.init(msg);
+      return;
+    }
     if (msg.type === 'crash') throw new Error('model worker: crashed on request');
     const m = this.model;
     if (!m) throw new Error('model worker: a message before init');
-    if (msg.type === 'snapshot') return this.post({ type: 'snapshot', id: msg.id, snapshot: m.snapshot() }, []);
+    if (msg.type === 'snapshot') {
+      this.post({ type: 'snapshot', id: msg.id, snapshot: m.snapshot() }, []);
+      return;
+    }
     if (msg.type === 'debug') {
       const r = this.recording;
       const debug = { status: r?.status() ?? { frames: m.steps, checks: 0, failure: null }, log: msg.log && r ? r.log() : null, report: m.report() };
-      return this.post({ type: 'debug', id: msg.id, debug }, []);
+      this.post({ type: 'debug', id: msg.id, debug }, []);
+      return;
     }
     if (msg.type === 'reports') {
       this.everyFrame = msg.everyFrame;

@@ -70,8 +70,6 @@ export class WorkerHost implements ModelHost {
   private ops: (LabOp | KindOp)[] = [];
   private held: Batch | null = null;
   private seq = 0;
-  /** the newest batch the worker answered */
-  private acked = 0;
   /** the newest batch answered before a restart: its samples and drops were delivered */
   private delivered = 0;
   private sentAt = new Map<number, number>();
@@ -236,7 +234,6 @@ export class WorkerHost implements ModelHost {
     }
     if (m.type !== 'frame') return;
     this.sentAt.delete(m.seq);
-    this.acked = m.seq;
     this.lastSteps = m.steps;
     this.modelMs = m.model_ms;
     this.driving = m.driving;
