@@ -50,13 +50,6 @@ export class CheckedRecording {
     );
   }
 
-  /** A broken invariant found elsewhere (the page's GPU buffers), kept as this run's failure unless it has one. */
-  fail(failure: NonNullable<ActionLogData['failure']>): boolean {
-    if (this.rec.failure) return false;
-    this.rec.failure = failure;
-    return true;
-  }
-
   status(): RecordingStatus {
     return { frames: this.rec.frameCount, checks: this.checks, failure: this.rec.failure ?? null };
   }

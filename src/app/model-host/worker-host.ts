@@ -208,8 +208,12 @@ export class WorkerHost implements ModelHost {
   }
 
   private watch(): void {
-    const oldest = Math.min(...this.sentAt.values());
-    if (performance.now() - oldest > WATCHDOG_MS) void this.restart('no answer');
+    const now = performance.now();
+    for (const at of this.sentAt.values()) {
+      if (now - at <= WATCHDOG_MS) continue;
+      void this.restart('no answer');
+      return;
+    }
   }
 
   private receive(m: FromWorker): void {
