@@ -55,6 +55,8 @@ interface Batch {
 const MAX_IN_FLIGHT = 2;
 /** a worker that has not answered a frame for this long is taken for dead, ms */
 const WATCHDOG_MS = 8000;
+/** a gap between two frames longer than this is the page standing still, not the worker, ms */
+const PAUSED_MS = 1000;
 /** how often the worker is asked for a snapshot to restart from, ms */
 const SNAPSHOT_EVERY_MS = 3000;
 
@@ -73,6 +75,7 @@ export class WorkerHost implements ModelHost {
   /** the newest batch answered before a restart: its samples and drops were delivered */
   private delivered = 0;
   private sentAt = new Map<number, number>();
+  private lastAdvance = performance.now();
   /** batches sent after the snapshot we would restart from */
   private log: Batch[] = [];
   private restartFrom: { seq: number; snapshot: LabSnapshot } | null = null;
@@ -209,6 +212,9 @@ export class WorkerHost implements ModelHost {
 
   private watch(): void {
     const now = performance.now();
+    // the page itself stood still (a hidden or frozen tab: its worker stood still with it): the wait starts again now
+    if (now - this.lastAdvance > PAUSED_MS) for (const seq of this.sentAt.keys()) this.sentAt.set(seq, now);
+    this.lastAdvance = now;
     for (const at of this.sentAt.values()) {
       if (now - at <= WATCHDOG_MS) continue;
       void this.restart('no answer');
