@@ -181,12 +181,17 @@ export class SurfaceMesh {
     const d = this.data;
     const n = this.nx * this.nz;
     const k = viewComfort.waveScale; // reduced motion: calmer drawn waves, the model unchanged
+    // uploaded only when a texel changed: a glass at rest costs no texture upload a frame
+    let changed = false;
     for (let i = 0; i < n; i++) {
       const h = heights[i];
-      d[2 * i] = Number.isFinite(h) ? h * k : 0;
+      const v = Math.fround(Number.isFinite(h) ? h * k : 0);
+      if (d[2 * i] === v && d[2 * i + 1] === mask[i]) continue;
+      d[2 * i] = v;
       d[2 * i + 1] = mask[i];
+      changed = true;
     }
-    this.texture.needsUpdate = true;
+    if (changed) this.texture.needsUpdate = true;
     const u = this.mesh.material.uniforms;
     (u.uUp.value as Vector3).copy(up);
     u.uPlane.value = planeOffset;
