@@ -118,6 +118,24 @@ describe('a view frame applied to a replica', () => {
     }
   });
 
+  it('a frame that is not shown still hands on its kinds and colour cells', () => {
+    const live = benchModel(freeBench());
+    const replica = benchModel(freeBench());
+    const writer = new ViewFrameWriter(live);
+    const reader = new ViewFrameReader(replica);
+    reader.apply(writer.write(1 / 90));
+    live.setSqueezing('wash-bottle', true);
+    live.step();
+    const a = writer.write(1 / 90); // the squeeze: the kinds changed
+    live.step();
+    const b = writer.write(1 / 90); // nothing more changed: no kinds
+    expect(a.kinds).not.toBeNull();
+    expect(b.kinds).toBeNull();
+    reader.skip(a, b);
+    reader.apply(b);
+    expect(replica.washBottles.get('wash-bottle')!.squeezing).toBe(true);
+  });
+
   it('refuses a frame of another bench, naming the mismatch', () => {
     const live = benchModel(freeBench());
     const frame = new ViewFrameWriter(live).write(1 / 90);

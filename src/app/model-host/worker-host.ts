@@ -250,7 +250,7 @@ export class WorkerHost implements ModelHost {
     // the newest frame is shown at the start of the next one, so a frame's view and its readers see one state
     if (this.shown) {
       // a newer frame before the view drew this one: its colour cells are kept, its state dropped
-      this.mirror.cells(this.shown.frame);
+      this.mirror.skip(this.shown.frame, m.frame);
       this.reuse = this.shown.frame.fields;
     }
     this.shown = m;

@@ -16,8 +16,8 @@ export interface ViewFrame {
   colours: ColourCells[];
   /** the puddle's cell colours, when they changed since the last frame */
   puddle: Float32Array | null;
-  /** the kinds' shares of a snapshot (the dispensers' poses, the stopcocks, the instruments, …) and what hands hold */
-  kinds: KindState;
+  /** the kinds' shares of a snapshot (the dispensers' poses, the stopcocks, the instruments, …) and what hands hold; null: as in the last frame that carried them */
+  kinds: KindState | null;
 }
 
 /** colour cells computed per second of frame time, and the most and fewest in one frame */
@@ -34,6 +34,8 @@ export class ViewFrameWriter {
   private turn = 0;
   private clock = 0;
   private puddleVersion = Number.NaN;
+  /** the kinds' state last sent, as JSON */
+  private kindsSent = '';
   private readonly counter = new FieldCounter();
 
   constructor(private readonly model: LabModel) {
@@ -55,7 +57,11 @@ export class ViewFrameWriter {
     const pd = m.world.wet.puddle;
     const puddle = pd.version !== this.puddleVersion ? puddleColours.rgb.slice() : null;
     this.puddleVersion = pd.version;
-    return { fields, colours: this.colours(dt), puddle, kinds: m.kindState() };
+    const kinds = m.kindState();
+    const json = JSON.stringify(kinds);
+    const changed = json !== this.kindsSent;
+    this.kindsSent = json;
+    return { fields, colours: this.colours(dt), puddle, kinds: changed ? kinds : null };
   }
 
   /** The glasses' colour cells that changed, round-robin within this frame's budget of cells. */
@@ -115,11 +121,19 @@ export class ViewFrameReader {
     if (u.i !== f.fields.length) throw new Error(`view frame: ${f.fields.length} numbers, this bench reads ${u.i}`);
     after();
     this.cells(f);
-    r.showKindState(f.kinds);
+    if (f.kinds) r.showKindState(f.kinds);
   }
 
-  /** Only a frame's colour cells and puddle colours (a frame that is not shown: a newer one came before the view drew). */
-  cells(f: ViewFrame): void {
+  /**
+   * What must not be lost of a frame that is not shown (a newer one, `next`, came before the view
+   * drew): its colour cells and puddle colours, and its kinds' state when `next` carries none.
+   */
+  skip(f: ViewFrame, next: ViewFrame): void {
+    this.cells(f);
+    next.kinds ??= f.kinds;
+  }
+
+  private cells(f: ViewFrame): void {
     for (const c of f.colours) this.mixing[c.glass]?.receive(c);
     if (f.puddle) this.puddle.receive(f.puddle);
   }
