@@ -14,7 +14,7 @@ import { findLesson } from '../lessons';
 import type { BenchName, FromWorker, ToWorker } from './protocol';
 
 /** The bench a name stands for (a lesson that is not shipped is refused). */
-export function benchOf(name: BenchName): LabModel {
+function benchOf(name: BenchName): LabModel {
   if (name.lesson === null) return benchModel(freeBench());
   const lesson = findLesson(name.lesson);
   if (!lesson) throw new Error(`no shipped lesson ${JSON.stringify(name.lesson)}`);

@@ -13,7 +13,7 @@ type Writable = { [i: number]: number; length: number } | Float64Array | Float32
 const isTyped = (a: Writable): a is Float64Array | Float32Array | Int32Array | Uint8Array => ArrayBuffer.isView(a);
 
 /** What the walk is given: an array's first n entries, and one number read or written. */
-export interface FieldVisitor {
+interface FieldVisitor {
   array(a: Writable, n?: number): void;
   /** the number obj[key] (read on the packing side, written on the unpacking side) */
   num<T extends object>(obj: T, key: keyof T & string): void;
