@@ -127,6 +127,24 @@ describe('the model on a worker', () => {
     expect(r.time_s).toBe(d.time_s);
   });
 
+  it('a save asked for right after a reset is of the reset bench', async () => {
+    const replica = benchModel(freeBench());
+    const host = new WorkerHost(replica, () => new InPagePort(), { bench: { lesson: null, unknowns: {} }, drive: false, reportEveryFrame: true, sampleEvery: 0 }, () => new InPagePort());
+    await host.ready;
+    const built = replica.snapshot(new Date(0)).world;
+    replica.setTap(true);
+    for (let i = 0; i < 30; i++) {
+      host.advance(1 / 60, 1);
+      await drain(host);
+    }
+    expect((await host.snapshot()).world.accounting.sourced).toBeGreaterThan(0);
+    // the reset bench is saved at once (Reset, then the autosave): the reset reaches the worker first
+    replica.reset();
+    const saved = await host.snapshot();
+    expect(saved.world.accounting).toEqual(built.accounting);
+    expect(saved.world.containers).toEqual(built.containers);
+  });
+
   it('a worker that cannot start is replaced by the runner in the page', async () => {
     const replica = benchModel(freeBench());
     const broken = () => ({ postMessage: () => undefined, terminate: () => undefined, onmessage: null, set onerror(f: ((e: { message?: string }) => void) | null) { setTimeout(() => f?.({ message: 'blocked by CSP' }), 0); } });

@@ -83,6 +83,10 @@ export class WorkerHost implements ModelHost {
   private snapshotId = 0;
   private readonly snapshots = new Map<number, { seq: number; resolve: (s: LabSnapshot) => void }>();
   private readonly debugs = new Map<number, (d: DebugCapture) => void>();
+  /** requests made while the worker was (re)starting */
+  private deferred: ToWorker[] = [];
+  /** every request not yet answered, to ask a restarted worker again */
+  private readonly asked = new Map<number, ToWorker>();
   private failed: FailureListener = () => undefined;
   /** waiting for the answer to a batch, with a report: by the batch */
   private readonly waiting: { seq: number; resolve: () => void }[] = [];
@@ -131,6 +135,7 @@ export class WorkerHost implements ModelHost {
         this.port = r.port;
         this.listen(r.port);
         this.restarting = false;
+        for (const m of this.deferred.splice(0)) this.port.postMessage(m);
         this.flush();
       });
   }
@@ -223,6 +228,7 @@ export class WorkerHost implements ModelHost {
   }
 
   private receive(m: FromWorker): void {
+    if (m.type === 'snapshot' || m.type === 'debug') this.asked.delete(m.id);
     if (m.type === 'snapshot') {
       const s = this.snapshots.get(m.id);
       this.snapshots.delete(m.id);
@@ -328,12 +334,31 @@ export class WorkerHost implements ModelHost {
 
   /** A snapshot after every batch sent so far (this frame's ops not yet sent are not in it). */
   private snapshotAt(): Promise<{ seq: number; snapshot: LabSnapshot }> {
+    // the inputs given so far go first (a reset then a save saves the reset bench): as a batch
+    // of no time of its own, which changes no step (the clock takes whole steps of the frames' time)
+    if (this.ops.length) {
+      this.held ??= { seq: ++this.seq, dt: 0, speed: 1, ops: [] };
+      this.held.ops.push(...this.ops);
+      this.ops = [];
+    }
+    if (this.held && !this.restarting) {
+      const b = this.held;
+      this.held = null;
+      this.send(b);
+    }
     const id = ++this.snapshotId;
     const seq = this.seq - (this.held ? 1 : 0);
     return new Promise((resolve) => {
       this.snapshots.set(id, { seq, resolve: (snapshot) => resolve({ seq, snapshot }) });
-      this.port.postMessage({ type: 'snapshot', id });
+      this.request({ type: 'snapshot', id });
     });
+  }
+
+  /** A request to the worker; while it (re)starts, sent once it is up, after the batches it plays again. */
+  private request(m: ToWorker): void {
+    if (m.type === 'snapshot' || m.type === 'debug') this.asked.set(m.id, m);
+    if (this.restarting) this.deferred.push(m);
+    else this.port.postMessage(m);
   }
 
   private keepForRestart(seq: number, snapshot: LabSnapshot): void {
@@ -354,7 +379,7 @@ export class WorkerHost implements ModelHost {
     const id = ++this.snapshotId;
     return new Promise((resolve) => {
       this.debugs.set(id, resolve);
-      this.port.postMessage({ type: 'debug', id, log: withLog });
+      this.request({ type: 'debug', id, log: withLog });
     });
   }
 
@@ -366,7 +391,7 @@ export class WorkerHost implements ModelHost {
   reportEveryFrame(): void {
     if (this.opts.reportEveryFrame) return;
     this.opts.reportEveryFrame = true;
-    this.port.postMessage({ type: 'reports', everyFrame: true });
+    this.request({ type: 'reports', everyFrame: true });
   }
 
   /** testing only: stops the worker, as a browser ends one (in the unit tests' stand-in: throws, as a crashed one would) */
@@ -386,8 +411,6 @@ export class WorkerHost implements ModelHost {
       this.restarts++;
       const from = this.restartFrom;
       const replay = this.log.slice();
-      for (const s of this.snapshots.values()) s.resolve(this.model.snapshot()); // a pending save gets the replica's state
-      this.snapshots.clear();
       this.sentAt.clear();
       this.reuse = null;
       // a script driving from the start would drive again from the start: a restarted replay is the learner's
@@ -396,6 +419,14 @@ export class WorkerHost implements ModelHost {
       this.listen(this.port);
       this.log = [];
       for (const b of replay) this.send(b);
+      if (this.held) {
+        const b = this.held;
+        this.held = null;
+        this.send(b);
+      }
+      // what was asked and not answered is asked again, after the batches played again
+      this.deferred = [];
+      for (const m of this.asked.values()) this.port.postMessage(m);
       this.opts.onRestart?.(why);
     } finally {
       this.restarting = false;
