@@ -145,6 +145,33 @@ describe('the model on a worker', () => {
     expect(saved.world.containers).toEqual(built.containers);
   });
 
+  it('every report after a restore is of one bench: the restored one, its liquid balanced at every frame', async () => {
+    const replica = benchModel(freeBench());
+    // no report with every frame (a page without the test hook): reports come with samples and resets
+    const host = new WorkerHost(replica, () => new InPagePort(), { bench: { lesson: null, unknowns: {} }, drive: false, reportEveryFrame: false, sampleEvery: 0 }, () => new InPagePort());
+    await host.ready;
+    replica.setTap(true, 40e-6); // the tap runs: liquid is sourced every step, so the accounts move
+    const frame = async (wait: boolean) => {
+      host.advance(1 / 60, 1);
+      if (wait) await drain(host);
+      else await settle();
+      return host.report();
+    };
+    for (let i = 0; i < 20; i++) await frame(true);
+    const snap = await host.snapshot();
+    for (let i = 0; i < 40; i++) await frame(true);
+    replica.restore(snap);
+    const seen: { drift: number; t: number }[] = [];
+    // frames in flight across the restore, read at every frame as the HUD and the words read it
+    for (let i = 0; i < 40; i++) {
+      const r = await frame(i % 3 === 0);
+      seen.push({ drift: r.totals.drift_mL, t: r.time_s });
+    }
+    expect(Math.max(...seen.map((x) => Math.abs(x.drift)))).toBeLessThan(1e-6);
+    // never a report of the bench as it was before the restore (later than the save plus the frames since)
+    expect(Math.max(...seen.map((x) => x.t))).toBeLessThanOrEqual(snap.world.time + 41 / 60 + 1e-9);
+  });
+
   it('a worker that cannot start is replaced by the runner in the page', async () => {
     const replica = benchModel(freeBench());
     const broken = () => ({ postMessage: () => undefined, terminate: () => undefined, onmessage: null, set onerror(f: ((e: { message?: string }) => void) | null) { setTimeout(() => f?.({ message: 'blocked by CSP' }), 0); } });

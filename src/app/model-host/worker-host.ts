@@ -69,6 +69,10 @@ export class WorkerHost implements ModelHost {
   private latest: LabReport;
   /** a reset or restore was applied here: the replica's own report is the fresh one until the worker's next frame */
   private localReport = false;
+  /** a reset or restore is in this frame's ops, not yet in a batch */
+  private resetPending = false;
+  /** the batch that carried the latest reset or restore: answers to earlier ones are of the bench before it */
+  private resetSeq = 0;
   private ops: (LabOp | KindOp)[] = [];
   private held: Batch | null = null;
   private seq = 0;
@@ -176,7 +180,10 @@ export class WorkerHost implements ModelHost {
       this.posed.set(p.id, { seq: this.seq + 1, position: copy.position, orientation: copy.orientation });
       return;
     }
-    if (op.op === 'reset' || op.op === 'restore') this.localReport = true;
+    if (op.op === 'reset' || op.op === 'restore') {
+      this.localReport = true;
+      this.resetPending = true;
+    }
     this.ops.push(structuredClone(op));
   }
 
@@ -189,9 +196,18 @@ export class WorkerHost implements ModelHost {
       this.held.speed = speed;
       this.held.ops.push(...ops);
     } else this.held = { seq: ++this.seq, dt, speed, ops };
+    this.markReset(this.held);
     this.flush();
     this.watch();
     return this.lastSteps;
+  }
+
+  /** The batch that takes a reset or restore asks for a report with its answer, and is remembered. */
+  private markReset(b: Batch): void {
+    if (!this.resetPending) return;
+    this.resetPending = false;
+    b.report = true;
+    this.resetSeq = b.seq;
   }
 
   private flush(): void {
@@ -253,14 +269,19 @@ export class WorkerHost implements ModelHost {
     this.lastSteps = m.steps;
     this.modelMs = m.model_ms;
     this.driving = m.driving;
-    // the newest frame is shown at the start of the next one, so a frame's view and its readers see one state
-    if (this.shown) {
-      // a newer frame before the view drew this one: its colour cells are kept, its state dropped
-      this.mirror.skip(this.shown.frame, m.frame);
-      this.reuse = this.shown.frame.fields;
+    // an answer to a batch from before the bench was reset or restored here: that bench is gone
+    const stale = m.seq < this.resetSeq;
+    if (stale) this.reuse = m.frame.fields;
+    else {
+      // the newest frame is shown at the start of the next one, so a frame's view and its readers see one state
+      if (this.shown) {
+        // a newer frame before the view drew this one: its colour cells are kept, its state dropped
+        this.mirror.skip(this.shown.frame, m.frame);
+        this.reuse = this.shown.frame.fields;
+      }
+      this.shown = m;
     }
-    this.shown = m;
-    if (m.report) {
+    if (m.report && !stale) {
       this.latest = m.report;
       this.localReport = false;
     }
@@ -271,8 +292,11 @@ export class WorkerHost implements ModelHost {
     }
     if (m.seq > this.delivered) {
       this.delivered = m.seq;
-      for (const d of m.drops) for (const l of this.dropListeners) l(d[0], d[1], d[2]);
-      for (const r of m.samples) for (const l of this.sampleListeners) l(r);
+      // a stale answer's drops and samples are of the bench before the reset: not told
+      if (!stale) {
+        for (const d of m.drops) for (const l of this.dropListeners) l(d[0], d[1], d[2]);
+        for (const r of m.samples) for (const l of this.sampleListeners) l(r);
+      }
     }
     this.flush();
   }
@@ -340,6 +364,7 @@ export class WorkerHost implements ModelHost {
       this.held ??= { seq: ++this.seq, dt: 0, speed: 1, ops: [] };
       this.held.ops.push(...this.ops);
       this.ops = [];
+      this.markReset(this.held);
     }
     if (this.held && !this.restarting) {
       const b = this.held;
