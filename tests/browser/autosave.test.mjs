@@ -95,8 +95,8 @@ export async function corruptAutosaveIsSetAside({ context, url }) {
   const st = await status(page);
   const text = await notice(page);
   const r0 = await report(page);
-  await page.waitForTimeout(600);
-  const r1 = await report(page);
+  // the lab runs on: its clock moves (the model's worker reports a frame or two behind; the first frames compile shaders)
+  const r1 = await waitReport(page, (r) => r.time_s > r0.time_s, 5000);
   const aside = await page.evaluate(
     (key) =>
       new Promise((resolve) => {
