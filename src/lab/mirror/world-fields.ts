@@ -31,15 +31,7 @@ export function visitLab(w: LiquidWorld, d: LabDisplays, v: FieldVisitor): () =>
   v.num(clock, 'time');
   v.num(clock, 'steps');
   for (const c of w.containers) {
-    const p = c.kin.position;
-    const q = c.kin.orientation;
-    v.num(p, 'x');
-    v.num(p, 'y');
-    v.num(p, 'z');
-    v.num(q, 'x');
-    v.num(q, 'y');
-    v.num(q, 'z');
-    v.num(q, 'w');
+    pose(v, c.kin.position, c.kin.orientation);
     v.num(c, 'volume');
     v.array(c.tracer);
     v.num(c.up, 'x');
