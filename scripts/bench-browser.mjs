@@ -68,6 +68,54 @@ async function drawLoad(page, into) {
   }
 }
 
+/**
+ * Runs `fn` under a performance trace and returns each thread's own CPU time per frame, ms,
+ * from the lab's marks (?marks: src/app/trace-marks.ts): on the page's main thread, a frame's
+ * work plus the worker's messages handled since the frame before; on the model's worker, each
+ * frame's work. The trace's thread clock leaves out the time the thread was not running: on this
+ * machine, mostly llvmpipe's raster threads and the other thread taking its two cores.
+ */
+async function cpuPerFrame(page, fn) {
+  const cdp = await page.context().newCDPSession(page);
+  const events = [];
+  cdp.on('Tracing.dataCollected', (e) => {
+    for (const ev of e.value) if (ev.name === 'TimeStamp' && ev.args?.data?.message?.startsWith('meniscus:')) events.push(ev);
+  });
+  const complete = new Promise((r) => cdp.once('Tracing.tracingComplete', r));
+  await cdp.send('Tracing.start', { traceConfig: { includedCategories: ['devtools.timeline'] }, transferMode: 'ReportEvents' });
+  await fn();
+  await cdp.send('Tracing.end');
+  await complete;
+  await cdp.detach();
+  events.sort((a, b) => a.ts - b.ts);
+  const main = [];
+  const model = [];
+  const open = new Map();
+  let messages = 0;
+  for (const e of events) {
+    const name = e.args.data.message;
+    const key = `${e.tid}:${name.replace(/-end$/, '')}`;
+    if (!name.endsWith('-end')) {
+      open.set(key, e.tts);
+      continue;
+    }
+    const from = open.get(key);
+    open.delete(key);
+    if (from === undefined || e.tts === undefined) continue;
+    const ms = (e.tts - from) / 1000;
+    if (name === 'meniscus:message-end') messages += ms;
+    else if (name === 'meniscus:frame-end') {
+      main.push(ms + messages);
+      messages = 0;
+    } else if (name === 'meniscus:model-end') model.push(ms);
+  }
+  const q = (v, p) => {
+    const s = [...v].sort((a, b) => a - b);
+    return s.length ? +s[Math.min(s.length - 1, Math.floor(p * s.length))].toFixed(2) : null;
+  };
+  return { main_median: q(main, 0.5), main_p95: q(main, 0.95), model_median: q(model, 0.5), model_p95: q(model, 0.95), frames: main.length };
+}
+
 async function run(kind, quality) {
   const { server, url } = await serveDist();
   const browser = await launch(glArgs(kind === 'llvmpipe' ? 'mesa' : kind));
@@ -90,22 +138,22 @@ async function run(kind, quality) {
     const rep = await page.evaluate(() => window.meniscus.report());
     // the same pour and stir on a 90 Hz frame clock (?frameclock=90: each frame advances 1/90 s
     // whatever this renderer's frame rate), so sim+JS per frame is measured at a headset's rate
-    await page.goto(`${url}?autosave=off&frameclock=90`);
+    await page.goto(`${url}?autosave=off&frameclock=90&marks`);
     await page.waitForFunction(() => window.meniscus !== undefined);
     await page.evaluate(() => window.meniscus.ready);
     await page.waitForTimeout(1000);
-    await pourAndStir(page);
+    const cpu = await cpuPerFrame(page, () => pourAndStir(page));
     const at90 = await page.evaluate(() => window.meniscus.stats());
     const modelThread = await page.evaluate(() => window.meniscus.modelThread());
     const rep90 = await page.evaluate(() => window.meniscus.report());
     // the same again with the page's CPU throttled (the throttle holds across navigations)
     const cdp = await page.context().newCDPSession(page);
     await cdp.send('Emulation.setCPUThrottlingRate', { rate: throttle });
-    await page.goto(`${url}?autosave=off&frameclock=90&modelslow=${throttle}`);
+    await page.goto(`${url}?autosave=off&frameclock=90&marks&modelslow=${throttle}`);
     await page.waitForFunction(() => window.meniscus !== undefined);
     await page.evaluate(() => window.meniscus.ready);
     await page.waitForTimeout(1000);
-    await pourAndStir(page);
+    const slowCpu = await cpuPerFrame(page, () => pourAndStir(page));
     const slow = await page.evaluate(() => window.meniscus.stats());
     await cdp.send('Emulation.setCPUThrottlingRate', { rate: 1 });
     // the stream at ~5000 particles in flight: the tap at 12 000 particles/s into the sink (the most ?stress allows)
@@ -144,16 +192,28 @@ async function run(kind, quality) {
       app_js_ms_at_90hz_median: +at90.view_ms_median.toFixed(2),
       world_step_ms_at_90hz_median: +rep90.diagnostics.step_ms_median.toFixed(2),
       // per 90 Hz frame: the page's main thread and the model's share, unthrottled and throttled
+      // each thread's own CPU time (the trace's thread clock between the lab's marks), and
+      // beside it the wall clock (performance.now() in the page and the worker), which also holds
+      // the time the thread waited for a core while llvmpipe's raster threads had them
       model_thread: modelThread,
-      main_js_ms_median: +at90.js_ms_median.toFixed(2),
-      main_js_ms_p95: +at90.js_ms_p95.toFixed(2),
-      model_ms_median: +at90.model_ms_median.toFixed(2),
-      model_ms_p95: +at90.model_ms_p95.toFixed(2),
+      traced_frames: cpu.frames,
+      main_js_ms_median: cpu.main_median,
+      main_js_ms_p95: cpu.main_p95,
+      model_ms_median: cpu.model_median,
+      model_ms_p95: cpu.model_p95,
+      main_js_wall_ms_median: +at90.js_ms_median.toFixed(2),
+      main_js_wall_ms_p95: +at90.js_ms_p95.toFixed(2),
+      model_wall_ms_median: +at90.model_ms_median.toFixed(2),
+      model_wall_ms_p95: +at90.model_ms_p95.toFixed(2),
       cpu_throttle: throttle,
-      throttled_main_js_ms_median: +slow.js_ms_median.toFixed(2),
-      throttled_main_js_ms_p95: +slow.js_ms_p95.toFixed(2),
-      throttled_model_ms_median: +slow.model_ms_median.toFixed(2),
-      throttled_model_ms_p95: +slow.model_ms_p95.toFixed(2),
+      throttled_main_js_ms_median: slowCpu.main_median,
+      throttled_main_js_ms_p95: slowCpu.main_p95,
+      throttled_model_ms_median: slowCpu.model_median,
+      throttled_model_ms_p95: slowCpu.model_p95,
+      throttled_main_js_wall_ms_median: +slow.js_ms_median.toFixed(2),
+      throttled_main_js_wall_ms_p95: +slow.js_ms_p95.toFixed(2),
+      throttled_model_wall_ms_median: +slow.model_ms_median.toFixed(2),
+      throttled_model_wall_ms_p95: +slow.model_ms_p95.toFixed(2),
       frame_ms_median: +stats.frame_ms_median.toFixed(1),
       frame_ms_p95: +stats.frame_ms_p95.toFixed(1),
       fps_median: +(1000 / Math.max(1, stats.frame_ms_median)).toFixed(1),
@@ -222,6 +282,7 @@ if (json) console.log(JSON.stringify(out, null, 2));
 else {
   console.log(`JS ${out.js_gzip_kB} kB gzipped (${out.js_gzip_with_iwer_kB} kB with IWER)`);
   for (const r of results) {
-    console.log(`${r.gl} (${r.quality}): ${r.renderer}\n  ${r.draw_calls} draw calls, ${r.triangles} triangles; stream JS ${r.stream_js_ms_median} ms at ${r.stream_particles} particles\n  sim+JS ${r.sim_js_ms_median} ms median, ${r.sim_js_ms_p95} ms p95 (app ${r.app_js_ms_median} ms + ${r.world_steps_per_frame_median} world steps of ${r.world_step_ms_median} ms); on a 90 Hz frame clock sim+JS ${r.sim_js_ms_at_90hz_median} ms median (app ${r.app_js_ms_at_90hz_median} ms), ${r.sim_js_ms_at_90hz_p95} ms p95; frame ${r.frame_ms_median} ms (${r.fps_median} fps, idle ${r.idle_fps} fps); first frame ${r.first_frame_since_navigation_ms} ms after navigation (${r.first_frame_ms} ms after the lab was built)\n  per 90 Hz frame: main thread ${r.main_js_ms_median} ms median, ${r.main_js_ms_p95} ms p95 (the model ${r.model_ms_median} / ${r.model_ms_p95} ms, on the ${r.model_thread} thread); CPU throttled ${r.cpu_throttle}×: main thread ${r.throttled_main_js_ms_median} / ${r.throttled_main_js_ms_p95} ms, the model ${r.throttled_model_ms_median} / ${r.throttled_model_ms_p95} ms`);
+    console.log(`${r.gl} (${r.quality}): ${r.renderer}\n  ${r.draw_calls} draw calls, ${r.triangles} triangles; stream JS ${r.stream_js_ms_median} ms at ${r.stream_particles} particles\n  sim+JS ${r.sim_js_ms_median} ms median, ${r.sim_js_ms_p95} ms p95 (app ${r.app_js_ms_median} ms + ${r.world_steps_per_frame_median} world steps of ${r.world_step_ms_median} ms); on a 90 Hz frame clock sim+JS ${r.sim_js_ms_at_90hz_median} ms median (app ${r.app_js_ms_at_90hz_median} ms), ${r.sim_js_ms_at_90hz_p95} ms p95; frame ${r.frame_ms_median} ms (${r.fps_median} fps, idle ${r.idle_fps} fps); first frame ${r.first_frame_since_navigation_ms} ms after navigation (${r.first_frame_ms} ms after the lab was built)\n  per 90 Hz frame, CPU time: main thread ${r.main_js_ms_median} ms median, ${r.main_js_ms_p95} ms p95 (the model ${r.model_ms_median} / ${r.model_ms_p95} ms, on the ${r.model_thread} thread); CPU throttled ${r.cpu_throttle}×: main thread ${r.throttled_main_js_ms_median} / ${r.throttled_main_js_ms_p95} ms, the model ${r.throttled_model_ms_median} / ${r.throttled_model_ms_p95} ms
+  wall clock: main thread ${r.main_js_wall_ms_median} / ${r.main_js_wall_ms_p95} ms (the model ${r.model_wall_ms_median} / ${r.model_wall_ms_p95}); throttled ${r.throttled_main_js_wall_ms_median} / ${r.throttled_main_js_wall_ms_p95} ms (the model ${r.throttled_model_wall_ms_median} / ${r.throttled_model_wall_ms_p95})`);
   }
 }

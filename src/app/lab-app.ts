@@ -28,6 +28,7 @@ import { findLesson } from './lessons';
 import { LessonUI } from './lesson-ui';
 import type { LmsLink } from './lms-link';
 import { preferences } from './preferences';
+import { traceMarks } from './trace-marks';
 import { keepProgress, type LessonProgress, loadProgress, ScopedKV } from './progress';
 
 const LANG_KEY = 'meniscus.lang';
@@ -42,6 +43,8 @@ export interface LessonParams {
   worker: boolean;
   /** ?modelslow=N (1–10): the model's worker takes N times as long (the browser bench's throttled run) */
   modelSlow: number;
+  /** ?marks: each frame's edges are marked on the browser's trace, on both threads (the browser bench reads their CPU time) */
+  marks: boolean;
 }
 
 /** ?lesson, ?lang and ?replay, checked against fixed vocabularies (the lesson id against the shipped list, later). */
@@ -57,6 +60,7 @@ export function parseLessonParams(search: string): LessonParams {
     speed: Number.isFinite(speed) ? Math.max(1, Math.min(8, speed)) : 1,
     worker: q.get('worker') !== 'off',
     modelSlow: Math.max(1, Math.min(10, Number(q.get('modelslow') ?? 1) || 1)),
+    marks: q.has('marks'),
   };
 }
 
@@ -145,8 +149,9 @@ export async function createLabApp(root: HTMLElement, opts: LabAppOptions): Prom
   const prefs = preferences();
   const bench = { lesson: lesson && player ? lesson.id : null, unknowns: player?.unknowns ?? {} };
   const model = benchModel(layout);
+  traceMarks(p.marks);
   const host = modelHost(model, p.worker, {
-    record: opts.record ?? null, bench, drive: replaying, reportEveryFrame: false, slow: p.modelSlow, sampleEvery: sampleEvery(model.dt), onRestart: () => opts.onModelRestart?.() });
+    record: opts.record ?? null, bench, drive: replaying, reportEveryFrame: false, slow: p.modelSlow, marks: p.marks, sampleEvery: sampleEvery(model.dt), onRestart: () => opts.onModelRestart?.() });
   const lab = new Lab(root, layout, i18n, prefs, host, { particles: opts.particles });
   const access = new Access(lab, root, prefs);
   lab.attach(access);

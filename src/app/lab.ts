@@ -37,6 +37,7 @@ import { Hud } from './hud';
 import type { AccessPart, LabPorts } from './lab-ports';
 import { ConfirmDialog } from './persist/confirm-dialog';
 import type { ModelHost } from './model-host/model-host';
+import { traceMark } from './trace-marks';
 
 export class Lab implements LabPorts {
   readonly model: LabModel;
@@ -336,6 +337,7 @@ export class Lab implements LabPorts {
     const dt = this.frameClock_Hz ? 1 / this.frameClock_Hz : Math.max(0, (now - this.last) / 1000);
     this.stats.frame.push(now - this.last);
     this.last = now;
+    traceMark('meniscus:frame');
     const t0 = performance.now();
     if (this.view.renderer.xr.isPresenting) this.xr.update();
     else this.desktop.update(Math.min(dt, MAX_FRAME_DT));
@@ -349,6 +351,8 @@ export class Lab implements LabPorts {
     this.view.sync(this.world.particles, Math.min(dt, MAX_FRAME_DT));
     this.apparatus.sync({ labDt: Math.min(dt, MAX_FRAME_DT) * this.timeScale, time: this.model.time });
     this.updateHud();
+    this.host.endFrame();
+    traceMark('meniscus:frame-end');
     // the worker's messages handled since the last frame are this frame's main-thread work too
     const msg = this.host.takeMessageMs();
     const js = performance.now() - t0 + msg;

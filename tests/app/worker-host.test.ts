@@ -54,6 +54,7 @@ async function both(bench: BenchName, layout: () => LabModel, inputs: Inputs, fr
     direct.advance(1 / 60);
     inputs(replica, f);
     host.advance(1 / 60, 1);
+    host.endFrame();
     if (f === opts.crashAt) host.crash();
     // now and then let the worker fall behind, so frames merge
     if (f % 7 !== 3) await drain(host);
@@ -135,6 +136,7 @@ describe('the model on a worker', () => {
     replica.setTap(true);
     for (let i = 0; i < 30; i++) {
       host.advance(1 / 60, 1);
+      host.endFrame();
       await drain(host);
     }
     expect((await host.snapshot()).world.accounting.sourced).toBeGreaterThan(0);
@@ -153,6 +155,7 @@ describe('the model on a worker', () => {
     replica.setTap(true, 40e-6); // the tap runs: liquid is sourced every step, so the accounts move
     const frame = async (wait: boolean) => {
       host.advance(1 / 60, 1);
+      host.endFrame();
       if (wait) await drain(host);
       else await settle();
       return host.report();
@@ -180,6 +183,7 @@ describe('the model on a worker', () => {
     replica.setTap(true);
     for (let i = 0; i < 30; i++) {
       host.advance(1 / 60, 1);
+      host.endFrame();
       await drain(host);
     }
     expect(host.report().totals.sourced_mL).toBeGreaterThan(5);
@@ -193,6 +197,7 @@ describe('the model on a worker', () => {
     snap.world.containers[0].volume = -1;
     expect(() => replica.restore(snap)).toThrow(/world\.containers\.0\.volume/);
     host.advance(1 / 60, 1);
+    host.endFrame();
     await drain(host);
     expect(host.report().containers[replica.world.containers[0].id].volume_mL).toBeGreaterThan(0);
   });

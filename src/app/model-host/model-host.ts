@@ -21,6 +21,8 @@ export interface ModelHost {
   readonly mirror: ViewFrameReader | null;
   /** this frame's inputs (already applied to `model`) go to the model, which advances by the frame; returns the fixed steps the newest state took */
   advance(dt: number, speed: number): number;
+  /** the page's work on this frame is done: the frame's batch goes to the model now, so the model's thread works while the page's waits for the next frame */
+  endFrame(): void;
   /** the latest report */
   report(): LabReport;
   /** calls `l` with the report at every fixed step that is a multiple of `every` */
@@ -91,6 +93,8 @@ export class InThreadHost implements ModelHost {
     this.modelMs = performance.now() - t0;
     return n;
   }
+
+  endFrame(): void {}
 
   report(): LabReport {
     return this.model.report();

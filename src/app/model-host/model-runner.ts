@@ -12,6 +12,7 @@ import { CheckedRecording } from '../../lab/checked-recording';
 import { lessonLayout, lessonScript } from '../../lesson/index';
 import { findLesson } from '../lessons';
 import type { BenchName, FromWorker, ToWorker } from './protocol';
+import { traceMark, traceMarks } from '../trace-marks';
 
 /** The bench a name stands for (a lesson that is not shipped is refused). */
 function benchOf(name: BenchName): LabModel {
@@ -54,6 +55,7 @@ export class ModelRunner {
       this.everyFrame = msg.everyFrame;
       return;
     }
+    traceMark('meniscus:model');
     const t0 = performance.now();
     for (const op of msg.ops) {
       try {
@@ -70,6 +72,7 @@ export class ModelRunner {
     if (this.slow > 1) for (const until = t0 + took * this.slow; performance.now() < until; );
     const out: FromWorker = { type: 'frame', seq: msg.seq, steps, frame, report, samples: this.samples.splice(0), drops: this.drops.splice(0), driving: m.driving, model_ms: performance.now() - t0 };
     this.post(out, frameBuffers(frame));
+    traceMark('meniscus:model-end');
   }
 
   private init(msg: Extract<ToWorker, { type: 'init' }>): void {
@@ -80,6 +83,7 @@ export class ModelRunner {
     this.writer = new ViewFrameWriter(m);
     if (msg.record) this.recording = new CheckedRecording(m, msg.record, (failure, rec) => this.post({ type: 'failure', failure, log: rec.log() }, []));
     this.everyFrame = msg.reportEveryFrame;
+    traceMarks(msg.marks);
     this.slow = Number.isFinite(msg.slow) ? Math.max(1, Math.min(10, msg.slow)) : 1;
     m.onDrop((t, id, mL) => this.drops.push([t, id, mL]));
     const every = msg.sampleEvery;

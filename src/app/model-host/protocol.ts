@@ -32,6 +32,8 @@ export type ToWorker =
       record: RecordingOptions | null;
       /** slow the model by this factor (the browser bench's throttled run: CDP's CPU throttle does not reach a worker) */
       slow: number;
+      /** mark each frame's edges on the browser's trace (the browser bench reads the worker's CPU time between them) */
+      marks: boolean;
       /** sample a report every this many fixed steps (the lesson session's samples; 0: none) */
       sampleEvery: number;
     }

@@ -17,6 +17,7 @@ import type { LabReport } from '../../lab/report';
 import type { FailureListener, ModelHost } from './model-host';
 import type { BenchName, DebugCapture, FromWorker, ToWorker } from './protocol';
 import type { RecordingOptions } from '../../lab/checked-recording';
+import { traceMark } from '../trace-marks';
 
 /** What the host talks to: a Worker, or an in-process stand-in in the unit tests. */
 export interface WorkerPort {
@@ -34,6 +35,8 @@ export interface WorkerHostOptions {
   reportEveryFrame: boolean;
   /** slow the model by this factor (the bench's throttled run), default 1 */
   slow?: number;
+  /** mark each frame's edges on the browser's trace (?marks, the browser bench) */
+  marks?: boolean;
   /** record and check the run (?fuzz, ?ea) */
   record?: RecordingOptions | null;
   /** samples every this many fixed steps (the lesson session's) */
@@ -157,15 +160,17 @@ export class WorkerHost implements ModelHost {
         clearTimeout(timer);
         resolve({ port, report: e.data.report });
       };
-      port.postMessage({ type: 'init', bench: opts.bench, snapshot, drive, reportEveryFrame: opts.reportEveryFrame, sampleEvery: opts.sampleEvery, slow: opts.slow ?? 1, record: opts.record ?? null });
+      port.postMessage({ type: 'init', bench: opts.bench, snapshot, drive, reportEveryFrame: opts.reportEveryFrame, sampleEvery: opts.sampleEvery, slow: opts.slow ?? 1, marks: opts.marks ?? false, record: opts.record ?? null });
     });
   }
 
   private listen(port: WorkerPort): void {
     port.onmessage = (e) => {
+      traceMark('meniscus:message');
       const t0 = performance.now();
       this.receive(e.data); // reading e.data deserialises the message: counted too
       this.messageMs += performance.now() - t0;
+      traceMark('meniscus:message-end');
     };
     port.onerror = (e) => void this.restart(e.message ?? 'error');
   }
@@ -197,9 +202,12 @@ export class WorkerHost implements ModelHost {
       this.held.ops.push(...ops);
     } else this.held = { seq: ++this.seq, dt, speed, ops };
     this.markReset(this.held);
-    this.flush();
     this.watch();
     return this.lastSteps;
+  }
+
+  endFrame(): void {
+    this.flush();
   }
 
   /** The batch that takes a reset or restore asks for a report with its answer, and is remembered. */
