@@ -55,7 +55,7 @@ async function answerNumeric(page, q, value) {
 }
 
 export async function keyboardTitration({ context, url }) {
-  const { page, errors } = await openLab(context, url, '?lesson=acid-base-titration&lang=en');
+  const { page, errors } = await openLab(context, url, '?lesson=acid-base-titration&lang=en&speed=3');
   const said = await recordLive(page);
   const flask = 'Erlenmeyer 250 mL';
   // phenolphthalein: two drops into the flask

@@ -67,7 +67,7 @@ export async function buretteMeniscusAtTheLoupe({ context, url, artifacts }) {
 }
 
 export async function buretteTitrationWithTheMouse({ context, url }) {
-  const { page } = await openLab(context, url, '?lesson=acid-base-titration&lang=en');
+  const { page } = await openLab(context, url, '?lesson=acid-base-titration&lang=en&speed=3');
   await stepBack(page);
   const r0 = await report(page);
   const f = r0.containers.flask;
