@@ -4,7 +4,8 @@
 // report says changed) and by each drop, the scene summary on demand (the Describe button),
 // the preferences dialog and its effects (shortcuts, HUD readouts, high contrast, reduced
 // motion — in the page and in the 3-D view, src/app/view-prefs.ts — the language), the same
-// preferences in VR (src/app/vr-preferences.ts), and the sound. Everything reads the model's report and writes only
+// preferences in VR (src/app/vr-preferences.ts), the sound, and self-voicing in VR (src/app/sound/voice.ts:
+// the live region's words spoken, and what a controller's ray points at on A or X). Everything reads the model's report and writes only
 // through its inputs (via Grabbables and the lab's actions). It sees the running lab only through
 // LabPorts (src/app/lab-ports.ts) and the preferences store it is handed by the composition root.
 
@@ -25,6 +26,7 @@ import type { AccessPart, LabPorts } from './lab-ports';
 import { clientPoint } from './object-points';
 import { BENCH_HEIGHT, QUALITY_LEVELS } from './preferences';
 import { LabSound } from './sound/lab-sound';
+import { Voice } from './sound/voice';
 import { ViewPrefs } from './view-prefs';
 import { VrPreferences } from './vr-preferences';
 
@@ -52,6 +54,8 @@ export class Access implements AccessPart {
   readonly bench: BenchList;
   readonly prefsDialog: PreferencesDialog;
   readonly sound: LabSound;
+  /** the lab's own speech in VR */
+  readonly voice: Voice;
   /** reduced motion and high contrast in the 3-D view */
   readonly viewPrefs: ViewPrefs;
   /** the preferences inside a VR session: a sign on the bench and its panel */
@@ -70,7 +74,8 @@ export class Access implements AccessPart {
     private readonly prefs: PreferencesStore,
   ) {
     const t = lab.i18n.t;
-    this.live = mountLiveRegion(root);
+    this.voice = new Voice(prefs, () => lab.i18n.language, () => lab.view.renderer.xr.isPresenting);
+    this.live = mountLiveRegion(root, { onSaid: (text) => this.voice.say(text) });
     this.ring = mountFocusRing(root);
     this.watcher = new ReportWatcher(t, (id) => lab.nameOf(id));
     const sink = { x: (SINK.min[0] + SINK.max[0]) / 2, z: (SINK.min[2] + SINK.max[2]) / 2 };
@@ -128,6 +133,20 @@ export class Access implements AccessPart {
     this.vrPrefs = new VrPreferences(lab.view, this.prefs, lab.i18n);
     // the controller ray's trigger: the preferences first; the lesson board chains after (LessonUI)
     lab.xr.pointer = (o, d) => this.vrPrefs.point(o, d);
+    // self-voicing: A or X says what the ray points at (or what the hand holds), B or Y stops or says it again
+    lab.xr.onButton = (button, pointed, held) => {
+      if (!this.voice.active) return;
+      if (button === 'secondary') {
+        if (this.voice.speaking) this.voice.stop();
+        else this.voice.repeat();
+        return;
+      }
+      const id = held ?? pointed;
+      this.voice.sayNow(id ? this.spoken(id) : t('vr.nothingPointed') + this.summary());
+    };
+    const xr = lab.view.renderer.xr;
+    xr.addEventListener('sessionstart', () => this.voice.say(t('vr.voicingOn')));
+    xr.addEventListener('sessionend', () => this.voice.stop());
     const apply = () => {
       const p = this.prefs.get();
       lab.desktop.shortcuts = p.shortcuts;
@@ -137,6 +156,7 @@ export class Access implements AccessPart {
     };
     this.prefs.subscribe((p, before) => {
       apply();
+      if (p.selfVoicing && !before.selfVoicing) this.voice.say(t('vr.voicingOn'));
       // a language chosen in the dialog applies now; at start-up ?lang, the LMS or the saved choice decide (labApp)
       if (p.lang !== before.lang && p.lang && p.lang !== lab.i18n.language) void lab.i18n.setLanguage(p.lang);
       if (p.lang !== before.lang) keepStartLanguage(p.lang);
@@ -174,6 +194,13 @@ export class Access implements AccessPart {
       if (tc) s += t('a11y.targetHolds', { state: containerContents(tc, t) });
     }
     return s;
+  }
+
+  /** An object as self-voicing says it: its label and state, then what can be done with it. */
+  spoken(id: string): string {
+    const g = this.lab.grabbables.get(id);
+    const label = this.label(id);
+    return g ? `${label}${this.lab.i18n.t('a11y.separator')}${this.lab.i18n.t(`vr.hint.${g.kind}`)}` : label;
   }
 
   private overOf(g: Grabbable): string | null {

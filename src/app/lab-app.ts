@@ -161,7 +161,7 @@ export async function createLabApp(root: HTMLElement, opts: LabAppOptions): Prom
     lab.timeScale = p.replay;
   }
   const session = new LessonSession(host, lesson, { notebook, ...(player ? { player } : {}) });
-  const ui = new LessonUI(lab, session, i18n, root, { onLanguage: saveLanguage, ...(opts.showSeed ? { learnerId: opts.seed } : {}) });
+  const ui = new LessonUI(lab, session, i18n, root, { onLanguage: saveLanguage, speak: (text) => access.voice.say(text), ...(opts.showSeed ? { learnerId: opts.seed } : {}) });
   await host.ready;
   return { lab, access, session, ui, i18n, replaying, scoped, progress };
 }

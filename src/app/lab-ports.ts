@@ -25,7 +25,7 @@ export interface LabPorts {
   readonly view: LabView;
   readonly grabbables: Grabbables;
   readonly desktop: Pick<DesktopInput, 'release' | 'held' | 'shortcuts'>;
-  readonly xr: Pick<XRInput, 'pointer'>;
+  readonly xr: Pick<XRInput, 'pointer' | 'onButton'>;
   readonly hud: Pick<Hud, 'addButton' | 'readouts'>;
   /** the display name of an object in the current language */
   nameOf(id: string): string;

@@ -42,6 +42,8 @@ export class LessonUI {
       onLanguage?: (l: Language) => void;
       /** the learner's seed, shown in the notebook (no LMS) */
       learnerId?: string;
+      /** self-voicing: a step's check passed, and what comes next (src/app/sound/voice.ts) */
+      speak?: (text: string) => void;
     } = {},
   ) {
     this.player = session.player;
@@ -81,10 +83,27 @@ export class LessonUI {
       });
       this.board = board;
       this.player.subscribe(() => this.drawBoard());
+      if (opts.speak) this.speakChecks(this.player, opts.speak);
       const before = lab.xr.pointer; // the VR preferences panel's (src/app/access.ts)
       lab.xr.pointer = (o, d) => this.point(board.hit(o, d)) || (before?.(o, d) ?? false);
       this.drawBoard();
     }
+  }
+
+  /** Each step's check as it passes, then the next step's instructions (or the questions), spoken. */
+  private speakChecks(p: LessonPlayer, speak: (text: string) => void): void {
+    let done = p.state.steps.filter((x) => x.done).length;
+    p.subscribe(() => {
+      const st = p.state;
+      const now = st.steps.filter((x) => x.done).length;
+      if (now > done) {
+        const t = this.i18n.t;
+        const step = p.currentStep;
+        const next = step ? t('vr.nextStep', { instructions: step.instructions[this.i18n.language] }) : t('vr.allDone');
+        speak(`${t('vr.stepDone', { n: now })} ${next}`);
+      }
+      done = now;
+    });
   }
 
   /** The free bench's lesson picker: a link per shipped lesson (?lesson=<id>, same page). */

@@ -1,7 +1,8 @@
 // The preferences inside a VR session: a small "Preferences" sign over the back
 // left of the bench opens a panel above it, left of the lesson board, both canvas planes a controller ray
 // points at (src/view/button-board.ts). The panel has the language (each press the next:
-// automatic, 日本語, English), sound on/off and its volume (down/up by 10%), seated mode, the
+// automatic, 日本語, English), sound on/off and its volume (down/up by 10%), seated mode,
+// self-voicing and its speech rate (down/up by 0.1), the
 // bench height (down/up by 2 cm), the quality level (each press the next), reduced motion, high
 // contrast, the single-key shortcuts, the HUD readouts (disabled, "set by this lesson", while a
 // lesson locks them) and Close; every press writes the one preferences store, which saves it and
@@ -20,14 +21,15 @@ const BENCH_STEP_M = 0.02;
 const VOLUME_STEP = 0.1;
 const _v = new Vector3();
 
-type Toggle = 'sound' | 'seatedVR' | 'reducedMotion' | 'highContrast' | 'shortcuts' | 'hudReadouts';
-const TOGGLES: readonly Toggle[] = ['sound', 'seatedVR', 'reducedMotion', 'highContrast', 'shortcuts', 'hudReadouts'];
+type Toggle = 'sound' | 'seatedVR' | 'selfVoicing' | 'reducedMotion' | 'highContrast' | 'shortcuts' | 'hudReadouts';
+const TOGGLES: readonly Toggle[] = ['sound', 'seatedVR', 'selfVoicing', 'reducedMotion', 'highContrast', 'shortcuts', 'hudReadouts'];
+const RATE_STEP = 0.1;
 /** the language button's cycle: automatic (null), then each language */
 const LANG_CYCLE: readonly (string | null)[] = [null, ...LANGUAGES];
 
 export class VrPreferences {
   readonly opener = new ButtonBoard('vr-preferences-opener', 0.2, 320, 96, 272);
-  readonly panel = new ButtonBoard('vr-preferences', 0.46, 720, 980);
+  readonly panel = new ButtonBoard('vr-preferences', 0.46, 720, 1060);
   private presenting = false;
   isOpen = false;
 
@@ -40,7 +42,7 @@ export class VrPreferences {
     // a sign over the back left of the bench (above the wash bottle), the panel above it, left of the lesson board
     this.opener.mesh.position.set(o.x - 0.68, o.y + 0.27, o.z - 0.3);
     this.opener.mesh.rotation.set(-0.1, 0.3, 0);
-    this.panel.mesh.position.set(o.x - 0.7, o.y + 0.64, o.z - 0.32);
+    this.panel.mesh.position.set(o.x - 0.7, o.y + 0.67, o.z - 0.32);
     this.panel.mesh.rotation.set(-0.12, 0.3, 0);
     view.scene.add(this.opener.mesh, this.panel.mesh);
     const xr = view.renderer.xr;
@@ -74,6 +76,9 @@ export class VrPreferences {
         const v = p.volume + (id === 'volume:up' ? VOLUME_STEP : -VOLUME_STEP);
         this.store.set({ volume: Math.round(Math.max(0, Math.min(1, v)) * 10) / 10 });
       }
+    } else if (id === 'rate:down' || id === 'rate:up') {
+      const r = p.speechRate + (id === 'rate:up' ? RATE_STEP : -RATE_STEP);
+      this.store.set({ speechRate: Math.round(Math.max(0.5, Math.min(2, r)) * 10) / 10 });
     } else if (id === 'lang') {
       if (!this.store.isLocked('lang')) this.store.set({ lang: LANG_CYCLE[(LANG_CYCLE.indexOf(p.lang) + 1) % LANG_CYCLE.length] as typeof p.lang });
     } else if (id === 'quality') this.store.set({ quality: QUALITY_LEVELS[(QUALITY_LEVELS.indexOf(p.quality) + 1) % QUALITY_LEVELS.length] });
@@ -107,6 +112,16 @@ export class VrPreferences {
       buttons: [
         { id: 'volume:down', label: '−', enabled: !locked('volume') && p.volume > 1e-9 },
         { id: 'volume:up', label: '+', enabled: !locked('volume') && p.volume < 1 - 1e-9 },
+      ],
+    });
+    // the speech rate under self-voicing
+    rows.splice(rows.findIndex((r) => r.buttons[0]?.id === 'toggle:selfVoicing') + 1, 0, {
+      label: t('prefs.speechRate'),
+      value: `${p.speechRate.toFixed(1)}×`,
+      ...note('speechRate'),
+      buttons: [
+        { id: 'rate:down', label: '−', enabled: !locked('speechRate') && p.speechRate > 0.5 + 1e-9 },
+        { id: 'rate:up', label: '+', enabled: !locked('speechRate') && p.speechRate < 2 - 1e-9 },
       ],
     });
     rows.push({

@@ -5,7 +5,8 @@
 // Presence: the controller and hand models load when a session starts
 // (view/XRModels), each controller casts a ray with a reticle (view/XRRay), grabs, set-downs
 // and drops pulse the controller (haptics.ts), and XRComfort turns, recentres and fits the
-// bench height (seated mode) from the preferences the app hands in (ComfortSource).
+// bench height (seated mode) from the preferences the app hands in (ComfortSource). A and X, B
+// and Y go to the app (onButton: self-voicing's "what is this?" and "stop, again").
 
 import { type Group, type Intersection, Matrix4, type Object3D, Quaternion, Raycaster, Vector3, type WebXRManager, type XRHandSpace } from 'three';
 import { XRModels } from '../view/xr-models';
@@ -58,6 +59,16 @@ export class XRInput {
    * returns true when it hit something (the lesson board). Set by the app.
    */
   pointer: ((origin: Vector3, dir: Vector3) => boolean) | null = null;
+  /**
+   * A controller's A or X (`primary`) or B or Y (`secondary`) button pressed, with what its ray
+   * points at and what it holds (set by the app: self-voicing asks and stops with them).
+   */
+  onButton: ((button: 'primary' | 'secondary', pointed: string | null, held: string | null) => void) | null = null;
+  /** each controller's A/X and B/Y as last seen (a press is the change to down) */
+  private readonly buttonsDown: boolean[][] = [
+    [false, false],
+    [false, false],
+  ];
   readonly models: XRModels;
   readonly comfort: XRComfort;
   private readonly pointers: XRRay[] = [];
@@ -295,6 +306,7 @@ export class XRInput {
     const session = this.xr.getSession();
     if (session) this.comfort.update(session.inputSources);
     this.updateRays();
+    this.updateButtons();
     const now = performance.now();
     const dt = this.lastUpdate > 0 ? Math.min(0.25, Math.max(0, (now - this.lastUpdate) / 1000)) : 0;
     this.lastUpdate = now;
@@ -317,6 +329,19 @@ export class XRInput {
       _p.set(_pos.x - this.labOffset.x, _pos.y - this.labOffset.y, _pos.z - this.labOffset.z);
       _q.set(_quat.x, _quat.y, _quat.z, _quat.w);
       this.grabbables.setPose(g.id, _p, _q);
+    }
+  }
+
+  /** The xr-standard gamepad's buttons 4 (A, X) and 5 (B, Y) of each controller: presses go to onButton. */
+  private updateButtons(): void {
+    for (const h of this.hands) {
+      const pad = h.isHand ? null : h.source?.gamepad;
+      const down = this.buttonsDown[h.index];
+      for (let b = 0; b < 2; b++) {
+        const on = !!pad?.buttons[4 + b]?.pressed;
+        if (on && !down[b]) this.onButton?.(b === 0 ? 'primary' : 'secondary', this.pointed[h.index], h.held?.id ?? null);
+        down[b] = on;
+      }
     }
   }
 

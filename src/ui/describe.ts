@@ -2,7 +2,7 @@
 // state ("Beaker 250 mL, 150 mL, blue, pH 4.4"), the scene summary, and the ReportWatcher,
 // which turns changes between reports into short responses for the live region — "poured
 // 42 mL into Beaker 100 mL", "the solution turned pink", "a yellow precipitate forms",
-// "pH 8.3" — one per change, not one per frame (a pour is said when it ends). What is particular
+// "pH 8.3" — one per change, not one per frame (a pour is said as it starts and when it ends). What is particular
 // to a kind of apparatus (a stopcock, a solid, a funnel's seat) is said by its module in
 // src/ui/apparatus/.
 
@@ -87,6 +87,8 @@ interface Seen {
   gainFrom: number | null;
   gainTo: number;
   gainAt: number;
+  /** this gain has been said to be a pour (it passed POUR_ML) */
+  pourSaid: boolean;
   colour: string;
   colourCandidate: string;
   colourSince: number;
@@ -126,18 +128,23 @@ export class ReportWatcher {
       const pH = c.volume_mL >= EMPTY_ML && c.pH !== null && Number.isFinite(c.pH) ? c.pH : null;
       const s = this.seen.get(id);
       if (!s) {
-        this.seen.set(id, { volume: c.volume_mL, gainFrom: null, gainTo: c.volume_mL, gainAt: now, colour, colourCandidate: colour, colourSince: now, solid, pH });
+        this.seen.set(id, { volume: c.volume_mL, gainFrom: null, gainTo: c.volume_mL, gainAt: now, pourSaid: false, colour, colourCandidate: colour, colourSince: now, solid, pH });
         continue;
       }
-      // a pour: gains one after another, said when they stop
+      // a pour: gains one after another, said once they pass POUR_ML (drops never do) and when they stop
       if (c.volume_mL > s.volume + 0.01) {
         if (s.gainFrom === null) s.gainFrom = s.volume;
         s.gainTo = c.volume_mL;
         s.gainAt = now;
+        if (!s.pourSaid && s.gainTo - s.gainFrom >= POUR_ML) {
+          s.pourSaid = true;
+          out.push({ key: `pour:${id}`, text: t('a11y.pouring', { name }) });
+        }
       } else if (s.gainFrom !== null && now - s.gainAt >= POUR_END_S) {
         const gained = s.gainTo - s.gainFrom;
         if (gained >= POUR_ML) out.push({ key: `pour:${id}`, text: t('a11y.poured', { volume: fmtVolume(gained), name }) });
         s.gainFrom = null;
+        s.pourSaid = false;
       }
       s.volume = c.volume_mL;
       // a colour change, once it has held

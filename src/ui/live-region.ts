@@ -11,7 +11,8 @@ export interface LiveRegion extends Mounted {
   flush(): void;
 }
 
-export function mountLiveRegion(parent: HTMLElement, opts: { minGapMs?: number; now?: () => number } = {}): LiveRegion {
+/** `onSaid`: told each text as the region says it (self-voicing speaks the same, at the same pace). */
+export function mountLiveRegion(parent: HTMLElement, opts: { minGapMs?: number; now?: () => number; onSaid?: (text: string) => void } = {}): LiveRegion {
   const gap = opts.minGapMs ?? 1200;
   const now = opts.now ?? (() => performance.now());
   const root = el('div', 'sr-only live-region');
@@ -32,6 +33,7 @@ export function mountLiveRegion(parent: HTMLElement, opts: { minGapMs?: number; 
     // a repeated message is still spoken: the text node is replaced
     root.textContent = '';
     root.textContent = text;
+    opts.onSaid?.(text);
   };
   const schedule = () => {
     if (timer !== null) return;

@@ -1,7 +1,7 @@
 // The preferences dialog: one modal <dialog> (focus kept inside, Escape closes)
 // with the language, sound on/off and its volume, reduced motion, high-contrast outlines,
 // the single-key shortcuts, the HUD readouts (disabled while a lesson locks them), seated VR
-// and the bench height, and the quality level. Every control writes straight into the
+// and the bench height, self-voicing in VR and its speech rate, and the quality level. Every control writes straight into the
 // preferences store (src/app/preferences.ts), which validates and saves it.
 
 import type { I18n } from '../i18n/index';
@@ -13,7 +13,7 @@ export interface PreferencesDialog extends Mounted {
   readonly isOpen: boolean;
 }
 
-type PreferenceKey = 'lang' | 'sound' | 'volume' | 'reducedMotion' | 'highContrast' | 'shortcuts' | 'hudReadouts' | 'seatedVR' | 'benchHeight_m' | 'quality';
+type PreferenceKey = 'lang' | 'sound' | 'volume' | 'reducedMotion' | 'highContrast' | 'shortcuts' | 'hudReadouts' | 'seatedVR' | 'selfVoicing' | 'speechRate' | 'benchHeight_m' | 'quality';
 type Preferences = Record<PreferenceKey, unknown>;
 
 /** The store's shape as the dialog uses it (the app's PreferencesStore). */
@@ -100,6 +100,8 @@ export function mountPreferencesDialog(parent: HTMLElement, opts: PreferencesDia
   check('shortcuts');
   check('hudReadouts');
   check('seatedVR');
+  check('selfVoicing');
+  range('speechRate', 0.5, 2, 0.1);
   range('benchHeight_m', opts.benchHeight.min, opts.benchHeight.max, 0.01);
   select('quality', opts.qualityLevels);
 
@@ -118,12 +120,12 @@ export function mountPreferencesDialog(parent: HTMLElement, opts: PreferencesDia
       } else if (input.type === 'checkbox') input.checked = v === true;
       else {
         input.value = String(v);
-        input.setAttribute('aria-valuetext', r.key === 'volume' ? `${Math.round(Number(v) * 100)} %` : `${Math.round(Number(v) * 100)} cm`);
+        input.setAttribute('aria-valuetext', valueText(r.key, Number(v)));
       }
       const locked = store.isLocked(r.key);
       input.disabled = locked;
       if (r.note) {
-        r.note.textContent = locked ? t('prefs.locked') : r.key === 'volume' || r.key === 'benchHeight_m' ? (input.getAttribute('aria-valuetext') ?? '') : '';
+        r.note.textContent = locked ? t('prefs.locked') : r.key === 'volume' || r.key === 'benchHeight_m' || r.key === 'speechRate' ? (input.getAttribute('aria-valuetext') ?? '') : '';
         if (locked) input.setAttribute('aria-describedby', r.note.id);
         else input.removeAttribute('aria-describedby');
       }
@@ -162,4 +164,11 @@ export function mountPreferencesDialog(parent: HTMLElement, opts: PreferencesDia
       dialog.remove();
     },
   };
+}
+
+/** A range's value in words: the volume in %, the speech rate as a factor, the bench height in cm. */
+function valueText(key: PreferenceKey, v: number): string {
+  if (key === 'volume') return `${Math.round(v * 100)} %`;
+  if (key === 'speechRate') return `${v.toFixed(1)}×`;
+  return `${Math.round(v * 100)} cm`;
 }

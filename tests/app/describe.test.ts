@@ -40,17 +40,18 @@ describe('descriptions', () => {
     expect(containerState('Waste', e, i18n.t)).toBe('Waste, empty');
   });
 
-  it('says a pour once, when it ends, then the colour it turned, a precipitate and pH steps', () => {
+  it('says a pour as it starts and when it ends, then the colour it turned, a precipitate and pH steps', () => {
     const w = new ReportWatcher(i18n.t, (id) => names[id]);
     const say = (r: LabReport) => w.update(r).map((m) => m.text);
     expect(say(rep(0, { b: { volume_mL: 30, color: '#ffffff', pH: 4 } }))).toEqual([]);
-    // 40 mL arrive over 4 s: nothing while it flows
+    // 40 mL arrive over 4 s: said once it has passed a millilitre, then nothing more while it flows
     const during: string[] = [];
     for (let i = 1; i <= 16; i++) during.push(...say(rep(i * 0.25, { b: { volume_mL: 30 + i * 2.5, color: i > 4 ? '#3c6fd8' : '#ffffff', pH: 4 } })));
-    expect(during).toEqual(['Beaker 100 mL: the solution turned blue']);
+    expect(during).toEqual(['pouring into Beaker 100 mL', 'Beaker 100 mL: the solution turned blue']);
     const after: string[] = [];
     for (let i = 17; i <= 22; i++) after.push(...say(rep(i * 0.25, { b: { volume_mL: 70, color: '#3c6fd8', pH: 4 } })));
     expect(after).toEqual(['poured 40 mL into Beaker 100 mL']);
+    // drops (0.05 mL each) are no pour: nothing said of them here
     expect(say(rep(6, { b: { volume_mL: 70.05, color: '#3c6fd8', pH: 4.3 } }))).toEqual([]);
     expect(say(rep(6.25, { b: { volume_mL: 70.1, color: '#3c6fd8', pH: 8.3, solids_mg: { PbI2: 2 } } }))).toEqual(['Beaker 100 mL: a yellow precipitate forms', 'Beaker 100 mL: pH 8.3']);
     // a reset (the clock goes back) starts again silently

@@ -57,7 +57,7 @@ describe('preferences dialog', () => {
     document.body.append(host);
     const d = mountPreferencesDialog(host, { i18n, store, languages: LANGUAGES, qualityLevels: QUALITY_LEVELS, benchHeight: BENCH_HEIGHT });
     const controls = [...host.querySelectorAll('input, select')] as (HTMLInputElement | HTMLSelectElement)[];
-    expect(controls).toHaveLength(10);
+    expect(controls).toHaveLength(12);
     for (const c of controls) expect(host.querySelector(`label[for="${c.id}"]`)?.textContent?.length).toBeGreaterThan(3);
     const shortcuts = host.querySelector('#pref-shortcuts') as HTMLInputElement;
     expect(shortcuts.checked).toBe(true);
@@ -69,6 +69,17 @@ describe('preferences dialog', () => {
     quality.dispatchEvent(new Event('change'));
     expect(store.get().quality).toBe('high');
     expect(JSON.parse(m.get('meniscus.preferences')!).quality).toBe('high');
+    // self-voicing and its rate, the rate read as a factor
+    const voicing = host.querySelector('#pref-selfVoicing') as HTMLInputElement;
+    voicing.checked = true;
+    voicing.dispatchEvent(new Event('change'));
+    expect(store.get().selfVoicing).toBe(true);
+    const rate = host.querySelector('#pref-speechRate') as HTMLInputElement;
+    rate.value = '1.5';
+    rate.dispatchEvent(new Event('input'));
+    rate.dispatchEvent(new Event('change'));
+    expect(store.get().speechRate).toBe(1.5);
+    expect(rate.getAttribute('aria-valuetext')).toBe('1.5×');
     store.lock('hudReadouts', false);
     const hud = host.querySelector('#pref-hudReadouts') as HTMLInputElement;
     expect(hud.disabled).toBe(true);

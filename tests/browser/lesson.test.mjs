@@ -8,6 +8,7 @@ import { readFileSync, readdirSync } from 'node:fs';
 import { join } from 'node:path';
 import { readPng } from './png.mjs';
 import { assert, openLab, report } from './harness.mjs';
+import { aimRight, pressRight } from './xr.mjs';
 
 const LESSON_DIR = new URL('../../lessons/', import.meta.url);
 const FILES = Object.fromEntries(
@@ -242,28 +243,8 @@ export async function bothLanguagesRender({ context, url, artifacts }) {
 
 /** Aims the IWER right controller's ray (−z) at a scene point from 45 cm in front and pulls the trigger. */
 async function pointAndPull(page, target) {
-  const o = { x: target.x + 0.05, y: target.y + 0.1, z: target.z + 0.45 };
-  const d = { x: target.x - o.x, y: target.y - o.y, z: target.z - o.z };
-  const n = Math.hypot(d.x, d.y, d.z);
-  const u = [d.x / n, d.y / n, d.z / n];
-  // the rotation taking (0, 0, −1) onto u: axis (0,0,−1) × u, angle acos(−u_z)
-  const ax = [u[1], -u[0], 0];
-  const an = Math.hypot(...ax) || 1;
-  const half = Math.acos(Math.max(-1, Math.min(1, -u[2]))) / 2;
-  const q = [(ax[0] / an) * Math.sin(half), (ax[1] / an) * Math.sin(half), 0, Math.cos(half)];
-  await page.evaluate(
-    ([p, r]) => {
-      const c = window.meniscus.xrDevice.controllers.right;
-      c.position.set(p.x, p.y, p.z);
-      c.quaternion.set(r[0], r[1], r[2], r[3]);
-    },
-    [o, q],
-  );
-  await page.waitForTimeout(400);
-  await page.evaluate(() => window.meniscus.xrDevice.controllers.right.updateButtonValue('trigger', 1));
-  await page.waitForTimeout(300);
-  await page.evaluate(() => window.meniscus.xrDevice.controllers.right.updateButtonValue('trigger', 0));
-  await page.waitForTimeout(400);
+  await aimRight(page, target);
+  await pressRight(page, 'trigger');
 }
 
 async function enterVR(page) {

@@ -44,3 +44,33 @@ export async function gripTo(page, p, lift) {
 }
 
 export const button = (page, name, v) => page.evaluate(([n, x]) => window.meniscus.xrDevice.controllers.right.updateButtonValue(n, x), [name, v]);
+
+/** Aims the right controller's ray (−z) at a scene point from 45 cm in front of it (scene = own + `lift`). */
+export async function aimRight(page, target, lift = 0) {
+  const o = { x: target.x + 0.05, y: target.y + 0.1, z: target.z + 0.45 };
+  const d = { x: target.x - o.x, y: target.y - o.y, z: target.z - o.z };
+  const n = Math.hypot(d.x, d.y, d.z);
+  const u = [d.x / n, d.y / n, d.z / n];
+  // the rotation taking (0, 0, −1) onto u: axis (0,0,−1) × u, angle acos(−u_z)
+  const ax = [u[1], -u[0], 0];
+  const an = Math.hypot(...ax) || 1;
+  const half = Math.acos(Math.max(-1, Math.min(1, -u[2]))) / 2;
+  const q = [(ax[0] / an) * Math.sin(half), (ax[1] / an) * Math.sin(half), 0, Math.cos(half)];
+  await page.evaluate(
+    ([p, r, l]) => {
+      const c = window.meniscus.xrDevice.controllers.right;
+      c.position.set(p.x, p.y - l, p.z);
+      c.quaternion.set(r[0], r[1], r[2], r[3]);
+    },
+    [o, q, lift],
+  );
+  await page.waitForTimeout(400);
+}
+
+/** Presses and lets go a button of the right controller ('trigger', 'a-button', 'b-button'). */
+export async function pressRight(page, name) {
+  await button(page, name, 1);
+  await page.waitForTimeout(300);
+  await button(page, name, 0);
+  await page.waitForTimeout(400);
+}

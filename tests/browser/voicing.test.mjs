@@ -1,0 +1,141 @@
+// Self-voicing in the emulated headset (IWER): the page's speechSynthesis is replaced by a
+// recorder before the app loads (the boundary the lab speaks through), and the tests read what
+// was said, in which language: the lab says it is on as the session starts, A says what the
+// ray points at and what can be done with it, B says it again, a pour is said as it starts and
+// when it ends, and a lesson's checks are said in Japanese when the lesson is in Japanese.
+import { assert, openLab, report, waitReport } from './harness.mjs';
+import { aimRight, enterVR, frames, pressRight } from './xr.mjs';
+
+const GRAB_H = 0.095 * 0.6;
+
+/** Runs in the page before its scripts: speech goes into window.__spoken. */
+function recordSpeech() {
+  window.__spoken = [];
+  const engine = {
+    speaking: false,
+    pending: false,
+    paused: false,
+    speak(u) {
+      window.__spoken.push({ text: u.text, lang: u.lang, rate: u.rate, volume: u.volume });
+      setTimeout(() => u.onend?.(new Event('end')), 20);
+    },
+    cancel() {},
+    pause() {},
+    resume() {},
+    getVoices: () => [],
+    addEventListener() {},
+    removeEventListener() {},
+  };
+  Object.defineProperty(window, 'speechSynthesis', { value: engine, configurable: true });
+}
+
+/** The lab with self-voicing on (as the preferences save it) and speech recorded. */
+async function openVoiced(context, url, query) {
+  const { page, errors } = await openLab(context, url, query);
+  await page.evaluate(() => {
+    const k = 'meniscus.preferences';
+    localStorage.setItem(k, JSON.stringify({ ...JSON.parse(localStorage.getItem(k) ?? '{}'), selfVoicing: true, speechRate: 1.2 }));
+  });
+  await page.addInitScript(recordSpeech);
+  await page.reload();
+  await page.waitForFunction(() => window.meniscus !== undefined, null, { timeout: 30_000 });
+  await page.evaluate(() => window.meniscus.ready);
+  return { page, errors };
+}
+
+const spoken = (page) => page.evaluate(() => window.__spoken);
+
+/** Leaves the preference as the other tests expect it (the browser profile is shared). */
+const voicingOff = (page) =>
+  page.evaluate(() => {
+    const k = 'meniscus.preferences';
+    localStorage.setItem(k, JSON.stringify({ ...JSON.parse(localStorage.getItem(k) ?? '{}'), selfVoicing: false, speechRate: 1 }));
+  });
+
+async function waitSaid(page, re, ms, what) {
+  const t0 = Date.now();
+  for (;;) {
+    const s = await spoken(page);
+    const hit = s.find((u) => re.test(u.text));
+    if (hit) return hit;
+    if (Date.now() - t0 > ms) throw new Error(`${what}: not said within ${ms} ms; said: ${JSON.stringify(s.map((u) => u.text))}`);
+    await page.waitForTimeout(200);
+  }
+}
+
+export async function vrSelfVoicingDescribesRepeatsAndSaysThePour({ context, url }) {
+  const { page, errors } = await openVoiced(context, url, '?xr=emulate&lang=en');
+  try {
+    assert((await spoken(page)).length === 0, 'nothing is said before the session starts');
+    const lift = await enterVR(page);
+    await waitSaid(page, /Self-voicing is on/, 5000, 'the lab says self-voicing is on');
+    // A, with the ray on the 250 mL beaker: what it is, what it holds, what can be done with it
+    const at = await page.evaluate(() => window.meniscus.worldPoint('beaker-250', 0.04));
+    await aimRight(page, at, lift);
+    await pressRight(page, 'a-button');
+    const said = await waitSaid(page, /^Beaker 250 mL/, 5000, 'A says what the ray points at');
+    console.log(`     A: "${said.text}" (${said.lang}, rate ${said.rate}, volume ${said.volume})`);
+    assert(/mL/.test(said.text) && /squeeze to lift it; turn your wrist to pour/.test(said.text), `the object, its contents and what to do with it (${said.text})`);
+    assert(said.lang === 'en-GB' && Math.abs(said.rate - 1.2) < 1e-6 && said.volume > 0, `in English at the learner's rate (${JSON.stringify(said)})`);
+    // B: again
+    const n = (await spoken(page)).filter((u) => u.text === said.text).length;
+    await pressRight(page, 'b-button');
+    await page.waitForFunction(([t, k]) => window.__spoken.filter((u) => u.text === t).length > k, [said.text, n], { timeout: 5000 });
+    // a pour into the 100 mL beaker, by the wrist: said as it starts and when it ends
+    const before = await report(page);
+    const g = await page.evaluate((h) => window.meniscus.worldPoint('beaker-250', h), GRAB_H);
+    await page.evaluate(([p, l]) => {
+      const c = window.meniscus.xrDevice.controllers.right;
+      c.position.set(p.x, p.y - l, p.z);
+      c.quaternion.set(0, 0, 0, 1);
+    }, [g, lift]);
+    await frames(page);
+    await page.waitForTimeout(300);
+    await page.evaluate(() => window.meniscus.xrDevice.controllers.right.updateButtonValue('squeeze', 1));
+    await page.waitForTimeout(300);
+    assert((await page.evaluate(() => window.meniscus.held())) === 'beaker-250', 'the right controller grabbed the 250 mL beaker');
+    const b = await page.evaluate(() => window.meniscus.worldPoint('beaker-100', 0));
+    const over = { x: b.x - 0.068, y: b.y + 0.12 + GRAB_H, z: b.z };
+    for (let i = 1; i <= 10; i++) {
+      await page.evaluate(([a, o, t, l]) => window.meniscus.xrDevice.controllers.right.position.set(a.x + (o.x - a.x) * t, a.y + (o.y - a.y) * t - l, a.z + (o.z - a.z) * t), [g, over, i / 10, lift]);
+      await page.waitForTimeout(40);
+    }
+    const turn = (a) => page.evaluate((h) => window.meniscus.xrDevice.controllers.right.quaternion.set(0, 0, Math.sin(h / 2), Math.cos(h / 2)), a);
+    const target = before.containers['beaker-100'].volume_mL + 8;
+    let angle = 0;
+    // tip until it runs, then hold it there until 8 mL have arrived
+    for (let i = 0, v = 0; i < 60 && (v = (await report(page)).containers['beaker-100'].volume_mL) < target; i++) {
+      if (angle > -1.9 && v < before.containers['beaker-100'].volume_mL + 1) await turn((angle -= 0.09));
+      await page.waitForTimeout(150);
+    }
+    await waitSaid(page, /^pouring into Beaker 100 mL/, 5000, 'the pour is said as it starts');
+    while (angle < 0) {
+      await turn((angle = Math.min(0, angle + 0.2)));
+      await page.waitForTimeout(40);
+    }
+    await waitReport(page, (r) => r.totals.in_flight_mL < 0.05, 5000);
+    const end = await waitSaid(page, /poured [\d.]+ mL into Beaker 100 mL/, 8000, 'the pour is said when it ends');
+    console.log(`     pour: "${end.text}"`);
+    await page.evaluate(() => window.meniscus.xrDevice.controllers.right.updateButtonValue('squeeze', 0));
+    assert(errors.length === 0, `no console errors: ${errors.join(' | ')}`);
+  } finally {
+    await voicingOff(page);
+    await page.close();
+  }
+}
+
+export async function vrSelfVoicingSaysALessonsChecksInJapanese({ context, url }) {
+  const { page } = await openVoiced(context, url, '?lesson=colour-mixing&xr=emulate&replay=8&lang=ja');
+  try {
+    await enterVR(page);
+    const on = await waitSaid(page, /読み上げがオン/, 5000, 'the lab says self-voicing is on, in Japanese');
+    // the lesson's script plays at 8×: whichever steps pass once the session runs are said
+    const step = await waitSaid(page, /ステップ \d が終わりました/, 60_000, 'a check is said as it passes');
+    console.log(`     "${step.text}" (${step.lang})`);
+    assert(on.lang === 'ja-JP' && step.lang === 'ja-JP', `spoken as Japanese (${on.lang}, ${step.lang})`);
+    assert(/次は|問題に答えましょう/.test(step.text), `and what comes next (${step.text})`);
+  } finally {
+    await voicingOff(page);
+    await page.close();
+  }
+}
