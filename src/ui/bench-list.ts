@@ -81,13 +81,15 @@ export function mountBenchList(parent: HTMLElement, opts: BenchListOptions): Ben
     list.append(li);
     buttons.set(id, b);
   }
+  // a text written only when it changed: a write, even of the same words, is a change in the
+  // page's accessibility tree, and this runs four times a second
+  const write = (node: HTMLElement, text: string) => {
+    if (node.textContent !== text) node.textContent = text;
+  };
   const render = () => {
-    heading.textContent = i18n.t('a11y.benchTitle');
-    help.textContent = i18n.t('a11y.benchHelp');
-    for (const [id, b] of buttons) {
-      const text = opts.label(id);
-      if (b.textContent !== text) b.textContent = text;
-    }
+    write(heading, i18n.t('a11y.benchTitle'));
+    write(help, i18n.t('a11y.benchHelp'));
+    for (const [id, b] of buttons) write(b, opts.label(id));
   };
   const off = i18n.onChange(render);
   render();

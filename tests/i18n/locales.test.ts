@@ -70,6 +70,15 @@ describe('locales', () => {
     expect(i.t('hud.button.reset')).toBe('実験台をリセット');
     expect(i.t('lesson.step', { n: 2, total: 5 })).toBe('ステップ 2 / 5');
     expect(seen).toEqual(['ja']);
+    // the strings kept made are the language's and the values' own (the same key, other values; a listener reads the new language)
+    expect(i.t('lesson.step', { n: 3, total: 5 })).toBe('ステップ 3 / 5');
+    expect(i.t('lesson.step', { n: '3', total: 5 })).toBe('ステップ 3 / 5');
+    const heard: string[] = [];
+    i.onChange(() => heard.push(i.t('lesson.step', { n: 2, total: 5 })));
+    await i.setLanguage('en');
+    expect(heard).toEqual(['Step 2 of 5']);
+    expect(i.t('a11y.volume', { volume: '12.5' })).toBe('12.5 mL');
+    expect(i.t('a11y.volume', { volume: '12.6' })).toBe('12.6 mL');
     // a separate instance is not affected
     expect(createI18n('en').t('vr.enter')).toBe('Enter VR');
   });
