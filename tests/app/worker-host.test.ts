@@ -175,6 +175,26 @@ describe('the model on a worker', () => {
     expect(Math.max(...seen.map((x) => x.t))).toBeLessThanOrEqual(snap.world.time + 41 / 60 + 1e-9);
   });
 
+  it('an input that waits to be settled reaches the model in the batch it waits on, even when an answer comes first', async () => {
+    const replica = benchModel(freeBench());
+    const host = new WorkerHost(replica, () => new InPagePort(), { bench: { lesson: null, unknowns: {} }, drive: false, reportEveryFrame: false, sampleEvery: 0 }, () => new InPagePort());
+    await host.ready;
+    for (let i = 0; i < 3; i++) {
+      host.advance(1 / 60, 1);
+      host.endFrame();
+      await drain(host);
+    }
+    const c = replica.world.containers[0];
+    // a frame in flight, then a key moves a glass and asks to hear what it did (the instruments' keys do):
+    // the frame's answer arrives before the next frame, and sends the batch the key waits on
+    host.advance(1 / 60, 1);
+    host.endFrame();
+    const x = c.position.x + 0.05;
+    replica.setPose(c.id, new Vec3(x, c.position.y, c.position.z), new Quat());
+    await host.settled();
+    expect(host.report().containers[c.id].position_mm[0]).toBeCloseTo(x * 1000, 6);
+  });
+
   it('a worker that cannot start is replaced by the runner in the page', async () => {
     const replica = benchModel(freeBench());
     const broken = () => ({ postMessage: () => undefined, terminate: () => undefined, onmessage: null, set onerror(f: ((e: { message?: string }) => void) | null) { setTimeout(() => f?.({ message: 'blocked by CSP' }), 0); } });

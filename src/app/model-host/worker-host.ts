@@ -401,8 +401,12 @@ export class WorkerHost implements ModelHost {
   }
 
   settled(): Promise<void> {
-    // the inputs given so far go with the next frame's batch (or the one waiting to be sent)
+    // the inputs given so far go into the batch waiting to be sent (or a new one of no time):
+    // left for the next frame to add, an answer arriving first would send that batch without them
     this.held ??= { seq: ++this.seq, dt: 0, speed: 1, ops: [] };
+    this.held.ops.push(...this.ops);
+    this.ops = [];
+    this.markReset(this.held);
     this.held.report = true;
     const seq = this.held.seq;
     return new Promise((resolve) => this.waiting.push({ seq, resolve }));
