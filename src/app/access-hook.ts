@@ -1,13 +1,14 @@
 // window.meniscusAccess: a read-only hook for the accessibility tests, beside
 // window.meniscus (src/app/test-hook.ts): the waves a glass's surface mesh draws against the
-// model's, the high-contrast outlines shown, and the VR preferences panel's state and button
-// points. Every getter returns plain JSON; nothing here writes the model or the preferences.
+// model's, the high-contrast outlines shown, the VR preferences panel's state and button
+// points, and the VR caption strip's words. Every getter returns plain JSON; nothing here writes the model or the preferences.
 // Test-only, installed with window.meniscus by the lazily loaded test hook.
 
 import type { Mesh, ShaderMaterial } from 'three';
 import type { LabView } from '../view/lab-view';
 import type { VrPreferences } from './vr-preferences';
 import type { ViewPrefs } from './view-prefs';
+import type { CaptionBoard } from '../view/caption-board';
 
 export interface AccessHook {
   /** the largest surface displacement the mesh draws and the model's, mm (over the wet cells) */
@@ -16,6 +17,8 @@ export interface AccessHook {
   outlines(): { visible: boolean; shown: number; prop: string | null };
   /** the VR preferences panel: open or not, its rows, and each button's scene point (m) */
   vrPanel(): ReturnType<VrPreferences['state']>;
+  /** the VR caption strip: shown or not, and its words */
+  captions(): { visible: boolean; text: string };
 }
 
 declare global {
@@ -24,7 +27,7 @@ declare global {
   }
 }
 
-export function installAccessHook(labView: Pick<LabView, 'containers'>, view: ViewPrefs, vr: VrPreferences): void {
+export function installAccessHook(labView: Pick<LabView, 'containers'>, view: ViewPrefs, vr: VrPreferences, captions: CaptionBoard): void {
   const hook: AccessHook = {
     surface(id) {
       const m = labView.containers.get(id);
@@ -44,6 +47,7 @@ export function installAccessHook(labView: Pick<LabView, 'containers'>, view: Vi
     },
     outlines: () => ({ visible: view.outlines.visible, shown: view.outlines.shown, prop: view.outlines.focusedProp }),
     vrPanel: () => vr.state(),
+    captions: () => ({ visible: captions.mesh.visible, text: captions.text }),
   };
   Object.defineProperty(window, 'meniscusAccess', { value: Object.freeze(hook), configurable: true });
 }

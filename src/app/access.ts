@@ -5,7 +5,8 @@
 // the preferences dialog and its effects (shortcuts, HUD readouts, high contrast, reduced
 // motion — in the page and in the 3-D view, src/app/view-prefs.ts — the language), the same
 // preferences in VR (src/app/vr-preferences.ts), the sound, and self-voicing in VR (src/app/sound/voice.ts:
-// the live region's words spoken, and what a controller's ray points at on A or X). Everything reads the model's report and writes only
+// the live region's words spoken, and what a controller's ray points at on A or X), and the
+// sounds' captions in VR (src/app/sound/captions.ts, drawn by src/view/caption-board.ts). Everything reads the model's report and writes only
 // through its inputs (via Grabbables and the lab's actions). It sees the running lab only through
 // LabPorts (src/app/lab-ports.ts) and the preferences store it is handed by the composition root.
 
@@ -27,6 +28,8 @@ import { clientPoint } from './object-points';
 import { BENCH_HEIGHT, QUALITY_LEVELS } from './preferences';
 import { LabSound } from './sound/lab-sound';
 import { Voice } from './sound/voice';
+import { isSoundKind } from './sound/captions';
+import { CaptionBoard } from '../view/caption-board';
 import { ViewPrefs } from './view-prefs';
 import { VrPreferences } from './vr-preferences';
 
@@ -56,6 +59,8 @@ export class Access implements AccessPart {
   readonly sound: LabSound;
   /** the lab's own speech in VR */
   readonly voice: Voice;
+  /** the sounds heard now, in words, in VR */
+  readonly captionBoard = new CaptionBoard();
   /** reduced motion and high contrast in the 3-D view */
   readonly viewPrefs: ViewPrefs;
   /** the preferences inside a VR session: a sign on the bench and its panel */
@@ -129,6 +134,8 @@ export class Access implements AccessPart {
     });
     lab.hud.addButton('hud.button.preferences', 'preferences', () => this.prefsDialog.open());
     this.sound = new LabSound(this.prefs);
+    // the sounds' captions ride in front of the eyes in VR
+    lab.view.camera.add(this.captionBoard.mesh);
     this.viewPrefs = new ViewPrefs(lab.view, this.prefs);
     this.vrPrefs = new VrPreferences(lab.view, this.prefs, lab.i18n);
     // the controller ray's trigger: the preferences first; the lesson board chains after (LessonUI)
@@ -232,6 +239,7 @@ export class Access implements AccessPart {
       const top = clientPoint(this.lab.grabbables, this.lab.view, g.id, h);
       if (bottom && top) this.ring.place(bottom, top);
     } else this.ring.hide();
+    this.caption();
     this.since += realDt;
     if (this.since < DESCRIBE_EVERY_S) return;
     this.since = 0;
@@ -240,7 +248,17 @@ export class Access implements AccessPart {
     this.report = r;
     for (const m of this.watcher.update(r)) this.live.say(m.text, m.key);
     this.sound.follow(r);
+    for (const k of this.lab.apparatus.sounds()) if (isSoundKind(k)) this.sound.captions.heard(k);
     this.bench.update();
+  }
+
+  /** The caption strip in VR: the sounds heard now, in words, when captions are on. */
+  private caption(): void {
+    const presenting = this.lab.view.renderer.xr.isPresenting;
+    if (!presenting && !this.captionBoard.mesh.visible) return;
+    const t = this.lab.i18n.t;
+    const words = this.sound.captions.current().map((k) => t('caption.bracket', { sound: t(`caption.${k}`) }));
+    this.captionBoard.show(words.join(' '), presenting && this.prefs.get().captions);
   }
 
   /** What the keyboard holds or the bench list has focused (for the HUD readout). */

@@ -120,6 +120,16 @@ export class ApparatusParts implements ApparatusPorts {
     return this.descriptions.some((d) => d.saysWhatIsUnder?.(id) ?? false);
   }
 
+  /** The sounds the kinds make now, to caption (keys under `caption.`). */
+  sounds(): string[] {
+    const out: string[] = [];
+    for (const d of this.descriptions) {
+      const s = d.sound?.();
+      if (s) out.push(s);
+    }
+    return out;
+  }
+
   /** The kinds' closing sentences of the scene summary. */
   summary(report: LabReport): string[] {
     const out: string[] = [];

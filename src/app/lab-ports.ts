@@ -39,7 +39,7 @@ export interface LabPorts {
   readonly apparatus: ApparatusPorts;
 }
 
-/** What access asks of the kinds of apparatus: their keys, and their words in labels and the summary. */
+/** What access asks of the kinds of apparatus: their keys, their words in labels and the summary, their sounds' captions. */
 export interface ApparatusPorts {
   /** the kinds' keys, built with access's live region */
   keys(ctx: ApparatusKeyContext): Required<ApparatusKeys>;
@@ -47,6 +47,8 @@ export interface ApparatusPorts {
   state(id: string, report: LabReport | null): string[];
   /** whether a kind says what this object stands over even while nobody moves it */
   saysWhatIsUnder(id: string): boolean;
+  /** the sounds the kinds make now, to caption (keys under `caption.`) */
+  sounds(): string[];
   /** the kinds' closing sentences of the scene summary */
   summary(report: LabReport): string[];
 }

@@ -1,7 +1,7 @@
 // The learner's preferences: one typed store, validated with zod, saved in
 // localStorage and followed by subscription. Language, sound and its volume, reduced motion,
 // high-contrast outlines, the single-key shortcuts, the HUD readouts, seated VR and the bench
-// height, self-voicing in VR and its speech rate, the quality level. The defaults follow prefers-reduced-motion and prefers-contrast.
+// height, self-voicing in VR and its speech rate, the sounds' captions in VR, the quality level. The defaults follow prefers-reduced-motion and prefers-contrast.
 // A lesson may lock a field (lock(): not saved, the learner's own choice comes back after it).
 // The app hands this store to the view (quality) and the input (seated mode, bench height) as
 // their own narrow interfaces, so those layers never import it; the preferences dialog
@@ -32,6 +32,8 @@ export const PreferencesSchema = z.object({
   selfVoicing: z.boolean(),
   /** the speech's rate, 0.5–2 (1: the engine's normal speed) */
   speechRate: z.number().min(0.5).max(2),
+  /** the lab's sounds in words in VR (src/app/sound/captions.ts) */
+  captions: z.boolean(),
   benchHeight_m: z.number().min(BENCH_HEIGHT.min).max(BENCH_HEIGHT.max),
   quality: z.enum(QUALITY_LEVELS),
 });
@@ -62,6 +64,7 @@ export function defaultPreferences(matches: (q: string) => boolean = () => false
     // offered at once to a learner who asked the browser for reduced motion
     selfVoicing: matches('(prefers-reduced-motion: reduce)'),
     speechRate: 1,
+    captions: true,
     benchHeight_m: BENCH_HEIGHT.default,
     quality: 'auto',
   };

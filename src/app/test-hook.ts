@@ -121,7 +121,7 @@ export interface HookedApp {
 /** Installs window.meniscus, meniscusAccess and meniscusAutosave; `ready` resolves after the first frame. */
 export function installHooks(app: HookedApp): void {
   installHook(app);
-  installAccessHook(app.lab.view, app.access.viewPrefs, app.access.vrPrefs);
+  installAccessHook(app.lab.view, app.access.viewPrefs, app.access.vrPrefs, app.access.captionBoard);
   const autosave = app.autosave;
   Object.defineProperty(window, 'meniscusAutosave', {
     value: Object.freeze({ status: () => ({ ...(autosave?.status ?? { saves: 0, failures: 0, lastError: null, loaded: null, setAside: null }), enabled: !!autosave }) }),

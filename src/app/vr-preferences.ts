@@ -2,7 +2,7 @@
 // left of the bench opens a panel above it, left of the lesson board, both canvas planes a controller ray
 // points at (src/view/button-board.ts). The panel has the language (each press the next:
 // automatic, 日本語, English), sound on/off and its volume (down/up by 10%), seated mode,
-// self-voicing and its speech rate (down/up by 0.1), the
+// self-voicing and its speech rate (down/up by 0.1), the sounds' captions, the
 // bench height (down/up by 2 cm), the quality level (each press the next), reduced motion, high
 // contrast, the single-key shortcuts, the HUD readouts (disabled, "set by this lesson", while a
 // lesson locks them) and Close; every press writes the one preferences store, which saves it and
@@ -21,15 +21,15 @@ const BENCH_STEP_M = 0.02;
 const VOLUME_STEP = 0.1;
 const _v = new Vector3();
 
-type Toggle = 'sound' | 'seatedVR' | 'selfVoicing' | 'reducedMotion' | 'highContrast' | 'shortcuts' | 'hudReadouts';
-const TOGGLES: readonly Toggle[] = ['sound', 'seatedVR', 'selfVoicing', 'reducedMotion', 'highContrast', 'shortcuts', 'hudReadouts'];
+type Toggle = 'sound' | 'seatedVR' | 'selfVoicing' | 'captions' | 'reducedMotion' | 'highContrast' | 'shortcuts' | 'hudReadouts';
+const TOGGLES: readonly Toggle[] = ['sound', 'seatedVR', 'selfVoicing', 'captions', 'reducedMotion', 'highContrast', 'shortcuts', 'hudReadouts'];
 const RATE_STEP = 0.1;
 /** the language button's cycle: automatic (null), then each language */
 const LANG_CYCLE: readonly (string | null)[] = [null, ...LANGUAGES];
 
 export class VrPreferences {
   readonly opener = new ButtonBoard('vr-preferences-opener', 0.2, 320, 96, 272);
-  readonly panel = new ButtonBoard('vr-preferences', 0.46, 720, 1060);
+  readonly panel = new ButtonBoard('vr-preferences', 0.46, 720, 1140);
   private presenting = false;
   isOpen = false;
 
@@ -42,7 +42,7 @@ export class VrPreferences {
     // a sign over the back left of the bench (above the wash bottle), the panel above it, left of the lesson board
     this.opener.mesh.position.set(o.x - 0.68, o.y + 0.27, o.z - 0.3);
     this.opener.mesh.rotation.set(-0.1, 0.3, 0);
-    this.panel.mesh.position.set(o.x - 0.7, o.y + 0.67, o.z - 0.32);
+    this.panel.mesh.position.set(o.x - 0.7, o.y + 0.7, o.z - 0.32);
     this.panel.mesh.rotation.set(-0.12, 0.3, 0);
     view.scene.add(this.opener.mesh, this.panel.mesh);
     const xr = view.renderer.xr;

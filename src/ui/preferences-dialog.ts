@@ -1,7 +1,7 @@
 // The preferences dialog: one modal <dialog> (focus kept inside, Escape closes)
 // with the language, sound on/off and its volume, reduced motion, high-contrast outlines,
 // the single-key shortcuts, the HUD readouts (disabled while a lesson locks them), seated VR
-// and the bench height, self-voicing in VR and its speech rate, and the quality level. Every control writes straight into the
+// and the bench height, self-voicing in VR and its speech rate, the sounds' captions in VR, and the quality level. Every control writes straight into the
 // preferences store (src/app/preferences.ts), which validates and saves it.
 
 import type { I18n } from '../i18n/index';
@@ -13,7 +13,7 @@ export interface PreferencesDialog extends Mounted {
   readonly isOpen: boolean;
 }
 
-type PreferenceKey = 'lang' | 'sound' | 'volume' | 'reducedMotion' | 'highContrast' | 'shortcuts' | 'hudReadouts' | 'seatedVR' | 'selfVoicing' | 'speechRate' | 'benchHeight_m' | 'quality';
+type PreferenceKey = 'lang' | 'sound' | 'volume' | 'reducedMotion' | 'highContrast' | 'shortcuts' | 'hudReadouts' | 'seatedVR' | 'selfVoicing' | 'speechRate' | 'captions' | 'benchHeight_m' | 'quality';
 type Preferences = Record<PreferenceKey, unknown>;
 
 /** The store's shape as the dialog uses it (the app's PreferencesStore). */
@@ -102,6 +102,7 @@ export function mountPreferencesDialog(parent: HTMLElement, opts: PreferencesDia
   check('seatedVR');
   check('selfVoicing');
   range('speechRate', 0.5, 2, 0.1);
+  check('captions');
   range('benchHeight_m', opts.benchHeight.min, opts.benchHeight.max, 0.01);
   select('quality', opts.qualityLevels);
 

@@ -57,7 +57,7 @@ describe('preferences dialog', () => {
     document.body.append(host);
     const d = mountPreferencesDialog(host, { i18n, store, languages: LANGUAGES, qualityLevels: QUALITY_LEVELS, benchHeight: BENCH_HEIGHT });
     const controls = [...host.querySelectorAll('input, select')] as (HTMLInputElement | HTMLSelectElement)[];
-    expect(controls).toHaveLength(12);
+    expect(controls).toHaveLength(13);
     for (const c of controls) expect(host.querySelector(`label[for="${c.id}"]`)?.textContent?.length).toBeGreaterThan(3);
     const shortcuts = host.querySelector('#pref-shortcuts') as HTMLInputElement;
     expect(shortcuts.checked).toBe(true);

@@ -3,6 +3,8 @@
 // was said, in which language: the lab says it is on as the session starts, A says what the
 // ray points at and what can be done with it, B says it again, a pour is said as it starts and
 // when it ends, and a lesson's checks are said in Japanese when the lesson is in Japanese.
+// And the captions of sounds: the running tap captioned on the strip in front of the eyes.
+import { join } from 'node:path';
 import { assert, openLab, report, waitReport } from './harness.mjs';
 import { aimRight, enterVR, frames, pressRight } from './xr.mjs';
 
@@ -136,6 +138,45 @@ export async function vrSelfVoicingSaysALessonsChecksInJapanese({ context, url }
     assert(/次は|問題に答えましょう/.test(step.text), `and what comes next (${step.text})`);
   } finally {
     await voicingOff(page);
+    await page.close();
+  }
+}
+
+export async function vrCaptionsSayTheRunningTap({ context, url, artifacts }) {
+  const { page, errors } = await openLab(context, url, '?xr=emulate&lang=en');
+  const captions = () => page.evaluate(() => window.meniscusAccess.captions());
+  const panel = () => page.evaluate(() => window.meniscusAccess.vrPanel());
+  try {
+    // the tap turned on by its key before the session (in VR the keys are not the desktop's)
+    await page.keyboard.press('t');
+    await page.waitForTimeout(500);
+    assert(!(await captions()).visible, 'no captions outside VR');
+    const lift = await enterVR(page);
+    const t0 = Date.now();
+    let c = await captions();
+    while (!/tap running/.test(c.text) && Date.now() - t0 < 8000) {
+      await page.waitForTimeout(200);
+      c = await captions();
+    }
+    console.log(`     captions: "${c.text}" (shown ${c.visible})`);
+    assert(c.visible && /\[tap running\]/.test(c.text), `the running tap is captioned (${JSON.stringify(c)})`);
+    await page.screenshot({ path: join(artifacts, 'vr-captions.png') });
+    // Captions off on the VR panel: the strip goes, though the tap still runs
+    await aimRight(page, (await panel()).points.open, lift);
+    await pressRight(page, 'trigger');
+    const off = (await panel()).points['toggle:captions'];
+    assert(off, 'the VR panel has the captions toggle');
+    await aimRight(page, off, lift);
+    await pressRight(page, 'trigger');
+    await page.waitForTimeout(300);
+    const after = await captions();
+    assert(!after.visible, `captions off: the strip is hidden (${JSON.stringify(after)})`);
+    assert(errors.length === 0, `no console errors: ${errors.join(' | ')}`);
+  } finally {
+    await page.evaluate(() => {
+      const k = 'meniscus.preferences';
+      localStorage.setItem(k, JSON.stringify({ ...JSON.parse(localStorage.getItem(k) ?? '{}'), captions: true }));
+    });
     await page.close();
   }
 }

@@ -5,11 +5,20 @@
 // swish at the rod's pace; gas bubbling out of a liquid fizzes. The audio context is made only after a user gesture (a key or a
 // pointer press), so it never starts on its own; it stays silent while sound is off in the
 // preferences, and in automated tests (navigator.webdriver). Everything it follows comes
-// from the lab's report and the model's state.
+// from the lab's report and the model's state. What it plays, or would play with sound off,
+// is also told to its captions (captions.ts).
 
 import type { LabReport } from '../../lab/report';
 import type { PreferencesStore } from '../preferences';
+import { SoundCaptions } from './captions';
 import { SoundEngine } from './sound-engine';
+
+/** a flow into a glass this fast is a pour to caption, mL/s (drops are told on their own) */
+const POUR_CAPTION_ML_S = 1;
+/** gas bubbling out this fast fizzes, mL/s */
+const FIZZ_CAPTION_ML_S = 0.05;
+/** a spill this large since the last report is captioned, mL */
+const SPILL_CAPTION_ML = 0.2;
 
 /** a glass lifted above this is "in the air"; back below `DOWN_MM` it was set down, mm */
 const LIFTED_MM = 8;
@@ -22,6 +31,9 @@ export class LabSound {
   private readonly base = new Map<string, number>();
   private readonly volumes = new Map<string, number>();
   private time = -1;
+  private spilled = -1;
+  /** what is heard, for the captions: told whether or not sound is on */
+  readonly captions = new SoundCaptions();
   /** sounds are never made under automation (the browser tests) */
   private readonly automated = typeof navigator !== 'undefined' && navigator.webdriver === true;
 
@@ -50,13 +62,16 @@ export class LabSound {
   }
 
   drop(): void {
+    this.captions.heard('drop');
     if (this.active) this.engine?.drop();
   }
 
   /** a burette's stopcock was turned (by any input) */
   stopcock(): void {
+    this.captions.heard('stopcock');
     if (this.active) this.engine?.tick();
   }
+
 
   /** From a new report: the pour's flow and fill, set-downs, stirring. */
   follow(r: LabReport): void {
@@ -82,10 +97,17 @@ export class LabSound {
       if (y > LIFTED_MM) this.lifted.set(id, true);
       else if (was && y < DOWN_MM) {
         this.lifted.set(id, false);
+        this.captions.heard('clink');
         if (this.active) this.engine?.clink(c.capacity_mL);
       }
       if (c.vortex.direction) stir = Math.max(stir, Math.abs(c.vortex.omega));
     }
+    if (flow > POUR_CAPTION_ML_S) this.captions.heard('pour');
+    if (stir > 0) this.captions.heard('stir');
+    if (fizz > FIZZ_CAPTION_ML_S) this.captions.heard('fizz');
+    const spilled = r.totals?.spilled_mL ?? 0;
+    if (this.spilled >= 0 && spilled - this.spilled > SPILL_CAPTION_ML) this.captions.heard('spill');
+    this.spilled = spilled;
     if (!this.active) return;
     this.engine?.pour(flow, fill);
     this.engine?.stir(stir);

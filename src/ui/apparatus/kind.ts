@@ -26,6 +26,8 @@ export interface ApparatusDescriptionPart {
   saysWhatIsUnder?(id: string): boolean;
   /** the kind's sentence at the end of the scene summary, or null */
   summary?(report: LabReport): string | null;
+  /** the sound the kind makes now, to caption (a key under `caption.`: 'tap'), or null */
+  sound?(): string | null;
 }
 
 export interface ApparatusDescription {
