@@ -4,9 +4,12 @@
 // (a deaf learner turns sound off and still reads them).
 
 import { describe, expect, it } from 'vitest';
-import { CAPTION_HOLD_MS, SoundCaptions } from '../../src/app/sound/captions';
+import { SoundCaptions } from '../../src/app/sound/captions';
 import { LabSound } from '../../src/app/sound/lab-sound';
 import type { LabReport } from '../../src/lab/report';
+
+/** the spec's hold: a caption stays 1.5 s after its sound */
+const CAPTION_HOLD_MS = 1500;
 
 type C = { volume_mL: number; position_mm: number[]; bubbles_mL_s?: number; omega?: number };
 function rep(time_s: number, cs: Record<string, C>, spilled_mL = 0): LabReport {

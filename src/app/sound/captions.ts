@@ -5,7 +5,7 @@
 // was last heard, so a drop that lasts 80 ms is still read. LabSound tells it; the view's
 // caption strip in VR shows it (src/view/caption-board.ts). Times: ms of the page's clock.
 
-export const SOUND_KINDS = ['pour', 'drop', 'fizz', 'stir', 'clink', 'stopcock', 'tap', 'spill'] as const;
+const SOUND_KINDS = ['pour', 'drop', 'fizz', 'stir', 'clink', 'stopcock', 'tap', 'spill'] as const;
 export type SoundKind = (typeof SOUND_KINDS)[number];
 
 export function isSoundKind(k: string): k is SoundKind {
@@ -13,7 +13,7 @@ export function isSoundKind(k: string): k is SoundKind {
 }
 
 /** how long a caption stays after its sound was last heard, ms */
-export const CAPTION_HOLD_MS = 1500;
+const CAPTION_HOLD_MS = 1500;
 
 export class SoundCaptions {
   private readonly until = new Map<SoundKind, number>();
