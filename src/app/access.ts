@@ -80,7 +80,7 @@ export class Access implements AccessPart {
   ) {
     const t = lab.i18n.t;
     this.voice = new Voice(prefs, () => lab.i18n.language, () => lab.view.renderer.xr.isPresenting);
-    this.live = mountLiveRegion(root, { onSaid: (text) => this.voice.say(text) });
+    this.live = mountLiveRegion(root, { onSaid: (text) => this.voice.say(text), fullStop: () => t('a11y.fullStop') });
     this.ring = mountFocusRing(root);
     this.watcher = new ReportWatcher(t, (id) => lab.nameOf(id));
     const sink = { x: (SINK.min[0] + SINK.max[0]) / 2, z: (SINK.min[2] + SINK.max[2]) / 2 };

@@ -11,8 +11,17 @@ export interface LiveRegion extends Mounted {
   flush(): void;
 }
 
-/** `onSaid`: told each text as the region says it (self-voicing speaks the same, at the same pace). */
-export function mountLiveRegion(parent: HTMLElement, opts: { minGapMs?: number; now?: () => number; onSaid?: (text: string) => void } = {}): LiveRegion {
+/** Messages as one update: each that does not end a sentence gets the language's full stop, then the next (a space after '.', none after '。'). */
+function joinSentences(texts: readonly string[], fullStop = '.'): string {
+  const gap = fullStop === '。' ? '' : ' ';
+  return texts.map((t, i) => (i < texts.length - 1 && !/[.。!?！？]$/.test(t) ? t + fullStop : t)).join(gap);
+}
+
+/**
+ * `onSaid`: told each text as the region says it (self-voicing speaks the same, at the same
+ * pace); `fullStop`: the language's, between joined messages ('.' by default, '。' in Japanese).
+ */
+export function mountLiveRegion(parent: HTMLElement, opts: { minGapMs?: number; now?: () => number; onSaid?: (text: string) => void; fullStop?: () => string } = {}): LiveRegion {
   const gap = opts.minGapMs ?? 1200;
   const now = opts.now ?? (() => performance.now());
   const root = el('div', 'sr-only live-region');
@@ -27,7 +36,7 @@ export function mountLiveRegion(parent: HTMLElement, opts: { minGapMs?: number; 
   const flush = () => {
     timer = null;
     if (pending.length === 0) return;
-    const text = pending.map((m) => m.text).join('. ');
+    const text = joinSentences(pending.map((m) => m.text), opts.fullStop?.());
     pending.length = 0;
     last = now();
     // a repeated message is still spoken: the text node is replaced

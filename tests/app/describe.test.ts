@@ -87,4 +87,24 @@ describe('the live region', () => {
     live.destroy();
     vi.useRealTimers();
   });
+
+  it("joins messages with the language's full stop, and none after a sentence that has one", () => {
+    vi.useFakeTimers();
+    const said: string[] = [];
+    const host = document.createElement('div');
+    const ja = mountLiveRegion(host, { minGapMs: 0, onSaid: (t) => said.push(t), fullStop: () => '。' });
+    ja.say('ビーカー 100 mLに 28 mL 注ぎました');
+    ja.say('ビーカー 100 mL:溶液が青緑色になりました');
+    vi.advanceTimersByTime(0);
+    expect(ja.root.textContent).toBe('ビーカー 100 mLに 28 mL 注ぎました。ビーカー 100 mL:溶液が青緑色になりました');
+    const en = mountLiveRegion(host, { minGapMs: 0 });
+    en.say('The tap is running.');
+    en.say('2.2 mL spilled');
+    en.say('pH 8.3');
+    vi.advanceTimersByTime(0);
+    expect(en.root.textContent).toBe('The tap is running. 2.2 mL spilled. pH 8.3');
+    // what the region said, the voice says
+    expect(said).toEqual([ja.root.textContent]);
+    vi.useRealTimers();
+  });
 });
