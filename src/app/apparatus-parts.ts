@@ -107,12 +107,7 @@ export class ApparatusParts implements ApparatusPorts {
 
   /** What the kinds add to one object's label, in registry order. */
   state(id: string, report: LabReport | null): string[] {
-    const out: string[] = [];
-    for (const d of this.descriptions) {
-      const s = d.state?.(id, report);
-      if (s) out.push(s);
-    }
-    return out;
+    return this.words((d) => d.state?.(id, report));
   }
 
   /** Whether a kind says what this object stands over even while nobody moves it. */
@@ -122,19 +117,19 @@ export class ApparatusParts implements ApparatusPorts {
 
   /** The sounds the kinds make now, to caption (keys under `caption.`). */
   sounds(): string[] {
-    const out: string[] = [];
-    for (const d of this.descriptions) {
-      const s = d.sound?.();
-      if (s) out.push(s);
-    }
-    return out;
+    return this.words((d) => d.sound?.());
   }
 
   /** The kinds' closing sentences of the scene summary. */
   summary(report: LabReport): string[] {
+    return this.words((d) => d.summary?.(report));
+  }
+
+  /** What each kind's description part says, in registry order; nothing, '' or null: left out. */
+  private words(say: (d: ApparatusDescriptionPart) => string | null | undefined): string[] {
     const out: string[] = [];
     for (const d of this.descriptions) {
-      const s = d.summary?.(report);
+      const s = say(d);
       if (s) out.push(s);
     }
     return out;
