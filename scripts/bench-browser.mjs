@@ -116,6 +116,20 @@ async function cpuPerFrame(page, fn) {
   return { main_median: q(main, 0.5), main_p95: q(main, 0.95), model_median: q(model, 0.5), model_p95: q(model, 0.95), frames: main.length };
 }
 
+/** One run's per-frame figures, `prefix`ed: each thread's CPU time (cpuPerFrame) and its wall clock (the page's stats). */
+function perFrame(prefix, cpu, wall) {
+  return {
+    [`${prefix}main_js_ms_median`]: cpu.main_median,
+    [`${prefix}main_js_ms_p95`]: cpu.main_p95,
+    [`${prefix}model_ms_median`]: cpu.model_median,
+    [`${prefix}model_ms_p95`]: cpu.model_p95,
+    [`${prefix}main_js_wall_ms_median`]: +wall.js_ms_median.toFixed(2),
+    [`${prefix}main_js_wall_ms_p95`]: +wall.js_ms_p95.toFixed(2),
+    [`${prefix}model_wall_ms_median`]: +wall.model_ms_median.toFixed(2),
+    [`${prefix}model_wall_ms_p95`]: +wall.model_ms_p95.toFixed(2),
+  };
+}
+
 async function run(kind, quality) {
   const { server, url } = await serveDist();
   const browser = await launch(glArgs(kind === 'llvmpipe' ? 'mesa' : kind));
@@ -197,23 +211,9 @@ async function run(kind, quality) {
       // the time the thread waited for a core while llvmpipe's raster threads had them
       model_thread: modelThread,
       traced_frames: cpu.frames,
-      main_js_ms_median: cpu.main_median,
-      main_js_ms_p95: cpu.main_p95,
-      model_ms_median: cpu.model_median,
-      model_ms_p95: cpu.model_p95,
-      main_js_wall_ms_median: +at90.js_ms_median.toFixed(2),
-      main_js_wall_ms_p95: +at90.js_ms_p95.toFixed(2),
-      model_wall_ms_median: +at90.model_ms_median.toFixed(2),
-      model_wall_ms_p95: +at90.model_ms_p95.toFixed(2),
+      ...perFrame('', cpu, at90),
       cpu_throttle: throttle,
-      throttled_main_js_ms_median: slowCpu.main_median,
-      throttled_main_js_ms_p95: slowCpu.main_p95,
-      throttled_model_ms_median: slowCpu.model_median,
-      throttled_model_ms_p95: slowCpu.model_p95,
-      throttled_main_js_wall_ms_median: +slow.js_ms_median.toFixed(2),
-      throttled_main_js_wall_ms_p95: +slow.js_ms_p95.toFixed(2),
-      throttled_model_wall_ms_median: +slow.model_ms_median.toFixed(2),
-      throttled_model_wall_ms_p95: +slow.model_ms_p95.toFixed(2),
+      ...perFrame('throttled_', slowCpu, slow),
       frame_ms_median: +stats.frame_ms_median.toFixed(1),
       frame_ms_p95: +stats.frame_ms_p95.toFixed(1),
       fps_median: +(1000 / Math.max(1, stats.frame_ms_median)).toFixed(1),
