@@ -2,6 +2,7 @@
 // emulated Quest 3 (IWER), asserted through window.meniscus.report().
 import { join } from 'node:path';
 import { assert, conserved, openLab, report, waitReport } from './harness.mjs';
+import { carryRight, turnRight, untiltRight } from './xr.mjs';
 
 /** Applies `step()` (a little more tilt) until the small beaker starts gaining, then waits for `target` mL. */
 async function pourUntil(page, target, step, maxSteps) {
@@ -75,23 +76,13 @@ export async function vrPour({ context, url, artifacts }) {
   assert((await page.evaluate(() => window.meniscus.held())) === 'beaker-250', 'the right controller grabbed the 250 mL beaker');
   const b = await page.evaluate(() => window.meniscus.worldPoint('beaker-100', 0));
   const over = { x: b.x - 0.068, y: b.y + 0.12 + GRAB_H, z: b.z };
-  for (let i = 1; i <= 10; i++) {
-    await page.evaluate(
-      ([a, o, t]) => window.meniscus.xrDevice.controllers.right.position.set(a.x + (o.x - a.x) * t, a.y + (o.y - a.y) * t, a.z + (o.z - a.z) * t),
-      [g, over, i / 10],
-    );
-    await page.waitForTimeout(40);
-  }
+  await carryRight(page, g, over);
   // turn the wrist step by step: about −z, so the beaker's top (and its spout, local +x)
   // tips toward +x; hold while 15 mL arrive, then turn back
   let angle = 0;
-  const turn = (a) => page.evaluate((h) => window.meniscus.xrDevice.controllers.right.quaternion.set(0, 0, Math.sin(h / 2), Math.cos(h / 2)), a);
-  const mid = await pourUntil(page, before.containers['beaker-100'].volume_mL + 15, () => turn((angle -= 0.09)), 22);
+  const mid = await pourUntil(page, before.containers['beaker-100'].volume_mL + 15, () => turnRight(page, (angle -= 0.09)), 22);
   await page.screenshot({ path: join(artifacts, 'vr-pour.png') });
-  while (angle < 0) {
-    await turn((angle = Math.min(0, angle + 0.2)));
-    await page.waitForTimeout(40);
-  }
+  await untiltRight(page, angle);
   await page.waitForTimeout(800);
   await page.evaluate(() => window.meniscus.xrDevice.controllers.right.updateButtonValue('squeeze', 0));
   const after = await waitReport(page, (r) => r.totals.in_flight_mL < 0.05, 5_000);

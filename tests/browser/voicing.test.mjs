@@ -6,7 +6,7 @@
 // And the captions of sounds: the running tap captioned on the strip in front of the eyes.
 import { join } from 'node:path';
 import { assert, openLab, report, waitReport } from './harness.mjs';
-import { aimRight, enterVR, frames, pressRight } from './xr.mjs';
+import { aimRight, carryRight, enterVR, frames, pressRight, turnRight, untiltRight } from './xr.mjs';
 
 const GRAB_H = 0.095 * 0.6;
 
@@ -98,23 +98,16 @@ export async function vrSelfVoicingDescribesRepeatsAndSaysThePour({ context, url
     assert((await page.evaluate(() => window.meniscus.held())) === 'beaker-250', 'the right controller grabbed the 250 mL beaker');
     const b = await page.evaluate(() => window.meniscus.worldPoint('beaker-100', 0));
     const over = { x: b.x - 0.068, y: b.y + 0.12 + GRAB_H, z: b.z };
-    for (let i = 1; i <= 10; i++) {
-      await page.evaluate(([a, o, t, l]) => window.meniscus.xrDevice.controllers.right.position.set(a.x + (o.x - a.x) * t, a.y + (o.y - a.y) * t - l, a.z + (o.z - a.z) * t), [g, over, i / 10, lift]);
-      await page.waitForTimeout(40);
-    }
-    const turn = (a) => page.evaluate((h) => window.meniscus.xrDevice.controllers.right.quaternion.set(0, 0, Math.sin(h / 2), Math.cos(h / 2)), a);
+    await carryRight(page, g, over, lift);
     const target = before.containers['beaker-100'].volume_mL + 8;
     let angle = 0;
     // tip until it runs, then hold it there until 8 mL have arrived
     for (let i = 0, v = 0; i < 60 && (v = (await report(page)).containers['beaker-100'].volume_mL) < target; i++) {
-      if (angle > -1.9 && v < before.containers['beaker-100'].volume_mL + 1) await turn((angle -= 0.09));
+      if (angle > -1.9 && v < before.containers['beaker-100'].volume_mL + 1) await turnRight(page, (angle -= 0.09));
       await page.waitForTimeout(150);
     }
     await waitSaid(page, /^pouring into Beaker 100 mL/, 5000, 'the pour is said as it starts');
-    while (angle < 0) {
-      await turn((angle = Math.min(0, angle + 0.2)));
-      await page.waitForTimeout(40);
-    }
+    await untiltRight(page, angle);
     await waitReport(page, (r) => r.totals.in_flight_mL < 0.05, 5000);
     const end = await waitSaid(page, /poured [\d.]+ mL into Beaker 100 mL/, 8000, 'the pour is said when it ends');
     console.log(`     pour: "${end.text}"`);

@@ -74,3 +74,23 @@ export async function pressRight(page, name) {
   await button(page, name, 0);
   await page.waitForTimeout(400);
 }
+
+/** Moves the right controller from scene point `from` to `to` in ten steps of 40 ms (scene = own + `lift`). */
+export async function carryRight(page, from, to, lift = 0) {
+  for (let i = 1; i <= 10; i++) {
+    await page.evaluate(([a, o, t, l]) => window.meniscus.xrDevice.controllers.right.position.set(a.x + (o.x - a.x) * t, a.y + (o.y - a.y) * t - l, a.z + (o.z - a.z) * t), [from, to, i / 10, lift]);
+    await page.waitForTimeout(40);
+  }
+}
+
+/** Turns the right wrist to `angle` rad about the controller's −z: negative tips a held beaker's spout (local +x) down. */
+export const turnRight = (page, angle) => page.evaluate((h) => window.meniscus.xrDevice.controllers.right.quaternion.set(0, 0, Math.sin(h / 2), Math.cos(h / 2)), angle);
+
+/** Turns the right wrist back from `angle` (< 0) to upright, 0.2 rad every 40 ms. */
+export async function untiltRight(page, angle) {
+  while (angle < 0) {
+    angle = Math.min(0, angle + 0.2);
+    await turnRight(page, angle);
+    await page.waitForTimeout(40);
+  }
+}
