@@ -67,7 +67,7 @@ class FakeContext {
 (globalThis as { AudioContext?: unknown }).AudioContext = FakeContext;
 
 function rep(t: number, vol: number, y_mm = 0, capacity = 100): LabReport {
-  return { time_s: t, containers: { b: { volume_mL: vol, capacity_mL: capacity, position_mm: [0, y_mm, 0], vortex: { direction: null, omega: 0, a_mm: 0, dip_mm: 0 } } } } as unknown as LabReport;
+  return { time_s: t, containers: { b: { volume_mL: vol, capacity_mL: capacity, position_mm: [0, y_mm, 0], vortex: { direction: null, omega: 0, a_mm: 0, dip_mm: 0 } } }, totals: { spilled_mL: 0 } } as unknown as LabReport;
 }
 
 function store(sound: boolean) {

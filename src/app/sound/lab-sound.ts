@@ -105,7 +105,7 @@ export class LabSound {
     if (flow > POUR_CAPTION_ML_S) this.captions.heard('pour');
     if (stir > 0) this.captions.heard('stir');
     if (fizz > FIZZ_CAPTION_ML_S) this.captions.heard('fizz');
-    const spilled = r.totals?.spilled_mL ?? 0;
+    const spilled = r.totals.spilled_mL;
     if (this.spilled >= 0 && spilled - this.spilled > SPILL_CAPTION_ML) this.captions.heard('spill');
     this.spilled = spilled;
     if (!this.active) return;
