@@ -204,7 +204,7 @@ export class Access implements AccessPart {
   }
 
   /** An object as self-voicing says it: its label and state, then what can be done with it. */
-  spoken(id: string): string {
+  private spoken(id: string): string {
     const g = this.lab.grabbables.get(id);
     const label = this.label(id);
     return g ? `${label}${this.lab.i18n.t('a11y.separator')}${this.lab.i18n.t(`vr.hint.${g.kind}`)}` : label;
