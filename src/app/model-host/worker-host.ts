@@ -194,37 +194,20 @@ export class WorkerHost implements ModelHost {
 
   advance(dt: number, speed: number): number {
     this.show();
-    const b = this.takeOps();
-    b.dt += dt;
-    b.speed = speed;
+    const ops = this.ops;
+    this.ops = [];
+    if (this.held) {
+      this.held.dt += dt;
+      this.held.speed = speed;
+      this.held.ops.push(...ops);
+    } else this.held = { seq: ++this.seq, dt, speed, ops };
+    this.markReset(this.held);
     this.watch();
     return this.lastSteps;
   }
 
   endFrame(): void {
     this.flush();
-  }
-
-  /**
-   * The inputs given so far, into the batch waiting to be sent (a new one of no time when none
-   * waits); returns that batch. A batch that takes a reset or restore is marked (markReset).
-   */
-  private takeOps(): Batch {
-    const b = (this.held ??= { seq: ++this.seq, dt: 0, speed: 1, ops: [] });
-    b.ops.push(...this.ops);
-    this.ops = [];
-    // the poses queued for the next batch are in this one now
-    for (const p of this.posed.values()) if (p.seq > b.seq) p.seq = b.seq;
-    this.markReset(b);
-    return b;
-  }
-
-  /** The batch waiting, if any, sent now. */
-  private sendHeld(): void {
-    const b = this.held;
-    if (!b) return;
-    this.held = null;
-    this.send(b);
   }
 
   /** The batch that takes a reset or restore asks for a report with its answer, and is remembered. */
@@ -239,6 +222,7 @@ export class WorkerHost implements ModelHost {
     const b = this.held;
     if (!b || this.restarting || this.sentAt.size >= MAX_IN_FLIGHT) return;
     this.held = null;
+    for (const p of this.posed.values()) if (p.seq > b.seq) p.seq = b.seq; // merged batches carry them
     this.send(b);
     const now = performance.now();
     if (now - this.snapshotAskedAt > SNAPSHOT_EVERY_MS) {
@@ -384,9 +368,17 @@ export class WorkerHost implements ModelHost {
   private snapshotAt(): Promise<{ seq: number; snapshot: LabSnapshot }> {
     // the inputs given so far go first (a reset then a save saves the reset bench): as a batch
     // of no time of its own, which changes no step (the clock takes whole steps of the frames' time)
-    if (this.ops.length) this.takeOps();
-    // while a worker restarts, the restart sends it once the new one is up
-    if (!this.restarting) this.sendHeld();
+    if (this.ops.length) {
+      this.held ??= { seq: ++this.seq, dt: 0, speed: 1, ops: [] };
+      this.held.ops.push(...this.ops);
+      this.ops = [];
+      this.markReset(this.held);
+    }
+    if (this.held && !this.restarting) {
+      const b = this.held;
+      this.held = null;
+      this.send(b);
+    }
     const id = ++this.snapshotId;
     const seq = this.seq - (this.held ? 1 : 0);
     return new Promise((resolve) => {
@@ -411,9 +403,12 @@ export class WorkerHost implements ModelHost {
   settled(): Promise<void> {
     // the inputs given so far go into the batch waiting to be sent (or a new one of no time):
     // left for the next frame to add, an answer arriving first would send that batch without them
-    const b = this.takeOps();
-    b.report = true;
-    const seq = b.seq;
+    this.held ??= { seq: ++this.seq, dt: 0, speed: 1, ops: [] };
+    this.held.ops.push(...this.ops);
+    this.ops = [];
+    this.markReset(this.held);
+    this.held.report = true;
+    const seq = this.held.seq;
     return new Promise((resolve) => this.waiting.push({ seq, resolve }));
   }
 
@@ -461,7 +456,11 @@ export class WorkerHost implements ModelHost {
       this.listen(this.port);
       this.log = [];
       for (const b of replay) this.send(b);
-      this.sendHeld();
+      if (this.held) {
+        const b = this.held;
+        this.held = null;
+        this.send(b);
+      }
       // what was asked and not answered is asked again, after the batches played again
       this.deferred = [];
       for (const m of this.asked.values()) this.port.postMessage(m);
